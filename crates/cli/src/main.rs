@@ -1,0 +1,2 @@
+//! The `hexapod` command line.
+fn main() {}
