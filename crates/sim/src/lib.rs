@@ -1,1 +1,12 @@
-//! hexapod-sim
+//! Robot model, MJCF generation, MuJoCo access and the scripted tripod gait.
+//!
+//! Data path: [`robot::RobotSpec`] (typed numbers) → [`mjcf`] (scene XML) → [`sim::Sim`]
+//! (MuJoCo model + data, indices resolved once) → controllers ([`gait`]).
+
+pub mod kinematics;
+pub mod mjcf;
+pub mod robot;
+pub mod sim;
+
+pub use robot::RobotSpec;
+pub use sim::{Sim, SimError};
