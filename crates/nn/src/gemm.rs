@@ -1,0 +1,303 @@
+//! SGEMM front end over `matrixmultiply`, with an optional split across the threads of the
+//! current rayon pool.
+//!
+//! All matrices are row-major `f32`. The three products a dense layer needs:
+//!
+//! | function  | product            | shapes                          | used for            |
+//! |-----------|--------------------|---------------------------------|---------------------|
+//! | [`gemm_nt`] | `C = A·Bᵀ + βC`  | A `[m,k]`, B `[n,k]`, C `[m,n]` | forward `Y = X·Wᵀ`  |
+//! | [`gemm_nn`] | `C = A·B + βC`   | A `[m,k]`, B `[k,n]`, C `[m,n]` | `dX = dZ·W`         |
+//! | [`gemm_tn`] | `C = Aᵀ·B + βC`  | A `[k,m]`, B `[k,n]`, C `[m,n]` | `dW = dZᵀ·X`        |
+//!
+//! Threading: when called from inside a rayon pool (see [`Threads::install`]) with more than one
+//! thread, a product larger than [`SPLIT_MIN_FLOP`] is cut into equal row (or column) blocks of
+//! C, one per thread, each computed by a single-threaded `matrixmultiply` call. Outside a pool
+//! every product runs on the calling thread. `matrixmultiply`'s own threading is switched off by
+//! [`Threads::new`] (it reads `MATMUL_NUM_THREADS` once) so that the two never stack.
+
+use std::sync::Once;
+
+/// Products below this many floating point operations (2·m·n·k) are never split.
+pub const SPLIT_MIN_FLOP: usize = 1 << 20;
+
+/// A raw pointer that may cross to another rayon worker; each worker writes a disjoint block.
+#[derive(Clone, Copy)]
+struct SendPtr(*mut f32);
+// SAFETY: the blocks written through copies of one SendPtr never overlap (see `split_run`).
+unsafe impl Send for SendPtr {}
+unsafe impl Sync for SendPtr {}
+
+/// One strided operand description.
+#[derive(Clone, Copy)]
+struct Strides {
+    rs: isize,
+    cs: isize,
+}
+
+static SINGLE_THREADED_MM: Once = Once::new();
+
+/// Forces `matrixmultiply` to use a single thread (its own pool would compete with ours).
+pub fn disable_matrixmultiply_threading() {
+    SINGLE_THREADED_MM.call_once(|| {
+        if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
+            // SAFETY-free in edition 2021; called once, before the first product.
+            std::env::set_var("MATMUL_NUM_THREADS", "1");
+        }
+    });
+}
+
+/// A thread budget for the learner: `1` runs everything on the caller, `n > 1` owns a rayon
+/// pool of `n` workers in which [`Threads::install`] runs a closure.
+pub struct Threads {
+    pool: Option<rayon::ThreadPool>,
+    n: usize,
+}
+
+impl std::fmt::Debug for Threads {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Threads({})", self.n)
+    }
+}
+
+impl Threads {
+    /// A budget of `n` threads (`0` is treated as `1`). Returns an error if the pool cannot start.
+    pub fn new(n: usize) -> Result<Self, rayon::ThreadPoolBuildError> {
+        disable_matrixmultiply_threading();
+        let n = n.max(1);
+        let pool = if n > 1 {
+            Some(rayon::ThreadPoolBuilder::new().num_threads(n).build()?)
+        } else {
+            None
+        };
+        Ok(Self { pool, n })
+    }
+
+    /// Number of threads.
+    pub fn count(&self) -> usize {
+        self.n
+    }
+
+    /// Runs `f` with this budget: products inside it are split across the pool.
+    pub fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match &self.pool {
+            Some(pool) => pool.install(f),
+            None => f(),
+        }
+    }
+}
+
+/// Number of blocks to cut a product of `flop` operations into.
+fn split_count(flop: usize) -> usize {
+    if flop < SPLIT_MIN_FLOP || rayon::current_thread_index().is_none() {
+        1
+    } else {
+        rayon::current_num_threads()
+    }
+}
+
+/// `C[m,n] = A[m,k]·B[k,n] + beta·C` for arbitrary strides, split by blocks of C.
+#[allow(clippy::too_many_arguments)]
+fn sgemm(
+    (m, k, n): (usize, usize, usize),
+    a: &[f32],
+    sa: Strides,
+    b: &[f32],
+    sb: Strides,
+    beta: f32,
+    c: &mut [f32],
+    sc: Strides,
+) {
+    if m == 0 || n == 0 {
+        return;
+    }
+    let parts = split_count(2 * m * n * k).min(m.max(n));
+    let cp = SendPtr(c.as_mut_ptr());
+    let (ap, bp) = (a.as_ptr() as usize, b.as_ptr() as usize);
+    let run = |i0: usize, i1: usize, j0: usize, j1: usize| {
+        let cp = cp;
+        // SAFETY: bounds were asserted by the public callers (slice lengths cover m,k,n with
+        // the given strides); blocks [i0,i1)x[j0,j1) of C are disjoint between calls.
+        unsafe {
+            matrixmultiply::sgemm(
+                i1 - i0,
+                k,
+                j1 - j0,
+                1.0,
+                (ap as *const f32).offset(i0 as isize * sa.rs),
+                sa.rs,
+                sa.cs,
+                (bp as *const f32).offset(j0 as isize * sb.cs),
+                sb.rs,
+                sb.cs,
+                beta,
+                cp.0.offset(i0 as isize * sc.rs + j0 as isize * sc.cs),
+                sc.rs,
+                sc.cs,
+            )
+        }
+    };
+    if parts <= 1 {
+        run(0, m, 0, n);
+        return;
+    }
+    let by_rows = m >= n;
+    let len = if by_rows { m } else { n };
+    split_run(0, len, parts, &|lo, hi| {
+        if by_rows {
+            run(lo, hi, 0, n)
+        } else {
+            run(0, m, lo, hi)
+        }
+    });
+}
+
+/// Calls `f(lo, hi)` on `parts` near-equal sub-ranges of `[lo, hi)` in parallel (rayon::join).
+fn split_run(lo: usize, hi: usize, parts: usize, f: &(dyn Fn(usize, usize) + Sync)) {
+    if parts <= 1 || hi - lo < 2 {
+        f(lo, hi);
+        return;
+    }
+    let left = parts / 2;
+    // Keep block edges on multiples of 8 rows where possible (kernel tile height).
+    let mut mid = lo + (hi - lo) * left / parts;
+    if mid - lo > 8 {
+        mid -= (mid - lo) % 8;
+    }
+    rayon::join(
+        || split_run(lo, mid, left, f),
+        || split_run(mid, hi, parts - left, f),
+    );
+}
+
+/// `C[m,n] = A[m,k]·B[n,k]ᵀ + beta·C` (forward of a dense layer with `W` stored `[out,in]`).
+pub fn gemm_nt(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
+    assert!(
+        a.len() >= m * k && b.len() >= n * k && c.len() >= m * n,
+        "gemm_nt shape"
+    );
+    let sa = Strides {
+        rs: k as isize,
+        cs: 1,
+    };
+    let sb = Strides {
+        rs: 1,
+        cs: k as isize,
+    };
+    let sc = Strides {
+        rs: n as isize,
+        cs: 1,
+    };
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+}
+
+/// `C[m,n] = A[m,k]·B[k,n] + beta·C`.
+pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
+    assert!(
+        a.len() >= m * k && b.len() >= k * n && c.len() >= m * n,
+        "gemm_nn shape"
+    );
+    let sa = Strides {
+        rs: k as isize,
+        cs: 1,
+    };
+    let sb = Strides {
+        rs: n as isize,
+        cs: 1,
+    };
+    let sc = Strides {
+        rs: n as isize,
+        cs: 1,
+    };
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+}
+
+/// `C[m,n] = A[k,m]ᵀ·B[k,n] + beta·C` (weight gradient `dW = dZᵀ·X`).
+pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
+    assert!(
+        a.len() >= k * m && b.len() >= k * n && c.len() >= m * n,
+        "gemm_tn shape"
+    );
+    let sa = Strides {
+        rs: 1,
+        cs: m as isize,
+    };
+    let sb = Strides {
+        rs: n as isize,
+        cs: 1,
+    };
+    let sc = Strides {
+        rs: n as isize,
+        cs: 1,
+    };
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn naive(
+        m: usize,
+        n: usize,
+        k: usize,
+        a: impl Fn(usize, usize) -> f32,
+        b: impl Fn(usize, usize) -> f32,
+    ) -> Vec<f32> {
+        let mut c = vec![0.0; m * n];
+        for i in 0..m {
+            for j in 0..n {
+                c[i * n + j] = (0..k).map(|p| a(i, p) * b(p, j)).sum();
+            }
+        }
+        c
+    }
+
+    fn close(x: &[f32], y: &[f32]) {
+        for (a, b) in x.iter().zip(y) {
+            assert!((a - b).abs() < 1e-3 * (1.0 + b.abs()), "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn three_products_match_naive_serial_and_split() {
+        let (m, n, k) = (130, 67, 129);
+        let a: Vec<f32> = (0..m * k)
+            .map(|i| ((i * 7) % 13) as f32 / 13.0 - 0.5)
+            .collect();
+        let bt: Vec<f32> = (0..n * k)
+            .map(|i| ((i * 5) % 11) as f32 / 11.0 - 0.5)
+            .collect();
+        let want = naive(m, n, k, |i, p| a[i * k + p], |p, j| bt[j * k + p]);
+        let threads = Threads::new(2).expect("pool");
+        for split in [false, true] {
+            let mut c = vec![0.0; m * n];
+            if split {
+                threads.install(|| gemm_nt(m, n, k, &a, &bt, 0.0, &mut c))
+            } else {
+                gemm_nt(m, n, k, &a, &bt, 0.0, &mut c)
+            }
+            close(&c, &want);
+        }
+        // nn: B = bt transposed explicitly
+        let mut b = vec![0.0; k * n];
+        for p in 0..k {
+            for j in 0..n {
+                b[p * n + j] = bt[j * k + p];
+            }
+        }
+        let mut c = vec![0.0; m * n];
+        threads.install(|| gemm_nn(m, n, k, &a, &b, 0.0, &mut c));
+        close(&c, &want);
+        // tn: A given as [k,m]
+        let mut at = vec![0.0; k * m];
+        for i in 0..m {
+            for p in 0..k {
+                at[p * m + i] = a[i * k + p];
+            }
+        }
+        let mut c = vec![1.0; m * n];
+        threads.install(|| gemm_tn(m, n, k, &at, &b, 1.0, &mut c));
+        let want1: Vec<f32> = want.iter().map(|x| x + 1.0).collect();
+        close(&c, &want1);
+    }
+}

@@ -1,0 +1,406 @@
+//! A network that owns its flat parameter vector: either one [`Mlp`], or a *branched* network
+//! (the paper's modified actor, Fig. 7) where each branch reads a gathered subset of input
+//! columns, the branch outputs are concatenated and a trunk MLP maps them to the output.
+//!
+//! Branched forward for input `x` `[n, d]`:
+//! `x_k = x[:, cols_k]`, `h_k = f(x_k·W_kᵀ + b_k)` (branch MLP `k`), `h = [h_1 ‖ … ‖ h_K]`,
+//! `y = trunk(h)`. Backward splits `∂L/∂h` by columns back into the branches and scatters the
+//! branch input gradients into `∂L/∂x` (columns used by no branch get zero).
+
+use crate::activation::Activation;
+use crate::mlp::{Mlp, MlpCache};
+use rand::Rng;
+use std::ops::Range;
+
+/// One input branch: the input columns it reads (concatenated in order) and its MLP.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Branch {
+    /// Input column index ranges, gathered in this order.
+    pub cols: Vec<Range<usize>>,
+    /// The branch MLP (its input width is the total number of gathered columns).
+    pub mlp: Mlp,
+}
+
+/// Architecture of a [`Network`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Arch {
+    /// One MLP on the whole input.
+    Plain(Mlp),
+    /// Input branches, concatenated, then a trunk MLP.
+    Branched {
+        /// The branches.
+        branches: Vec<Branch>,
+        /// The trunk (input width = sum of branch output widths).
+        trunk: Mlp,
+    },
+}
+
+/// Shape description used to build a [`Network`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum NetSpec {
+    /// Plain MLP: `in → hidden… → out`.
+    Plain {
+        /// Input width.
+        inp: usize,
+        /// Hidden widths.
+        hidden: Vec<usize>,
+        /// Output width.
+        out: usize,
+    },
+    /// Branched: each branch `(cols, widths)` maps its gathered columns through `widths`, the
+    /// trunk maps the concatenation through `hidden` to `out`.
+    Branched {
+        /// Full input width (columns outside every branch are ignored).
+        inp: usize,
+        /// `(input columns, hidden widths)` per branch.
+        branches: Vec<(Vec<Range<usize>>, Vec<usize>)>,
+        /// Trunk hidden widths.
+        hidden: Vec<usize>,
+        /// Output width.
+        out: usize,
+    },
+}
+
+/// A network with its parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Network {
+    arch: Arch,
+    in_dim: usize,
+    /// Flat parameters (all layers, see [`Mlp`] for the layout).
+    pub params: Vec<f32>,
+}
+
+/// Buffers of a [`Network`] for up to `batch` rows.
+#[derive(Clone, Debug)]
+pub struct NetCache {
+    batch: usize,
+    branch_in: Vec<Vec<f32>>,
+    branch_caches: Vec<MlpCache>,
+    concat: Vec<f32>,
+    concat_grad: Vec<f32>,
+    branch_dx: Vec<Vec<f32>>,
+    trunk: MlpCache,
+}
+
+/// Error building a network.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum NetError {
+    /// A branch column range lies outside the input.
+    #[error("branch {branch}: column range {start}..{end} outside input width {inp}")]
+    ColumnOutOfRange {
+        /// Branch index.
+        branch: usize,
+        /// Range start.
+        start: usize,
+        /// Range end.
+        end: usize,
+        /// Input width.
+        inp: usize,
+    },
+    /// A branch reads no column, or a width is zero.
+    #[error("empty branch or zero width in network spec")]
+    Empty,
+}
+
+fn sizes(inp: usize, hidden: &[usize], out: Option<usize>) -> Vec<usize> {
+    let mut s = vec![inp];
+    s.extend_from_slice(hidden);
+    s.extend(out);
+    s
+}
+
+impl Network {
+    /// Builds a network with ReLU hidden layers and `output` activation, PyTorch default init.
+    pub fn new(spec: &NetSpec, output: Activation, rng: &mut impl Rng) -> Result<Self, NetError> {
+        let mut off = 0;
+        let relu = Activation::Relu;
+        let (arch, in_dim) = match spec {
+            NetSpec::Plain { inp, hidden, out } => {
+                if *inp == 0 || *out == 0 || hidden.contains(&0) {
+                    return Err(NetError::Empty);
+                }
+                (
+                    Arch::Plain(Mlp::layout(
+                        &sizes(*inp, hidden, Some(*out)),
+                        relu,
+                        output,
+                        &mut off,
+                    )),
+                    *inp,
+                )
+            }
+            NetSpec::Branched {
+                inp,
+                branches,
+                hidden,
+                out,
+            } => {
+                let mut bs = Vec::new();
+                for (k, (cols, widths)) in branches.iter().enumerate() {
+                    if let Some(r) = cols.iter().find(|r| r.end > *inp || r.start > r.end) {
+                        return Err(NetError::ColumnOutOfRange {
+                            branch: k,
+                            start: r.start,
+                            end: r.end,
+                            inp: *inp,
+                        });
+                    }
+                    let width: usize = cols.iter().map(|r| r.len()).sum();
+                    if width == 0 || widths.is_empty() || widths.contains(&0) {
+                        return Err(NetError::Empty);
+                    }
+                    let mlp = Mlp::layout(&sizes(width, widths, None), relu, relu, &mut off);
+                    bs.push(Branch {
+                        cols: cols.clone(),
+                        mlp,
+                    });
+                }
+                let cat: usize = bs.iter().map(|b| b.mlp.out_dim()).sum();
+                if bs.is_empty() || *out == 0 || hidden.contains(&0) {
+                    return Err(NetError::Empty);
+                }
+                let trunk = Mlp::layout(&sizes(cat, hidden, Some(*out)), relu, output, &mut off);
+                (
+                    Arch::Branched {
+                        branches: bs,
+                        trunk,
+                    },
+                    *inp,
+                )
+            }
+        };
+        let mut net = Self {
+            arch,
+            in_dim,
+            params: vec![0.0; off],
+        };
+        net.for_each_mlp(|m, p| m.init(p, rng));
+        Ok(net)
+    }
+
+    fn for_each_mlp(&mut self, mut f: impl FnMut(&Mlp, &mut [f32])) {
+        match &self.arch {
+            Arch::Plain(m) => f(m, &mut self.params),
+            Arch::Branched { branches, trunk } => {
+                branches.iter().for_each(|b| f(&b.mlp, &mut self.params));
+                f(trunk, &mut self.params);
+            }
+        }
+    }
+
+    /// Every MLP in forward order (branches first).
+    pub fn mlps(&self) -> Vec<&Mlp> {
+        match &self.arch {
+            Arch::Plain(m) => vec![m],
+            Arch::Branched { branches, trunk } => {
+                branches.iter().map(|b| &b.mlp).chain([trunk]).collect()
+            }
+        }
+    }
+
+    /// The architecture.
+    pub fn arch(&self) -> &Arch {
+        &self.arch
+    }
+
+    /// Multiplies the output layer's parameters by `s`.
+    pub fn scale_output_layer(&mut self, s: f32) {
+        let head = match &self.arch {
+            Arch::Plain(m) => m.clone(),
+            Arch::Branched { trunk, .. } => trunk.clone(),
+        };
+        head.scale_last(&mut self.params, s);
+    }
+
+    /// Input width.
+    pub fn in_dim(&self) -> usize {
+        self.in_dim
+    }
+
+    /// Output width.
+    pub fn out_dim(&self) -> usize {
+        self.head().out_dim()
+    }
+
+    fn head(&self) -> &Mlp {
+        match &self.arch {
+            Arch::Plain(m) => m,
+            Arch::Branched { trunk, .. } => trunk,
+        }
+    }
+
+    /// Number of parameters.
+    pub fn num_params(&self) -> usize {
+        self.params.len()
+    }
+
+    /// Multiply-add count of one forward row (FLOP per row = 2× this).
+    pub fn macs_per_row(&self) -> usize {
+        self.mlps()
+            .iter()
+            .flat_map(|m| m.layers())
+            .map(|l| l.inp * l.out)
+            .sum()
+    }
+
+    /// Allocates buffers for up to `batch` rows.
+    pub fn cache(&self, batch: usize) -> NetCache {
+        let (branches, trunk) = match &self.arch {
+            Arch::Plain(m) => (&[][..], m),
+            Arch::Branched { branches, trunk } => (branches.as_slice(), trunk),
+        };
+        NetCache {
+            batch,
+            branch_in: branches
+                .iter()
+                .map(|b| vec![0.0; batch * b.mlp.in_dim()])
+                .collect(),
+            branch_caches: branches.iter().map(|b| b.mlp.cache(batch)).collect(),
+            concat: vec![
+                0.0;
+                batch
+                    * if branches.is_empty() {
+                        0
+                    } else {
+                        trunk.in_dim()
+                    }
+            ],
+            concat_grad: vec![
+                0.0;
+                batch
+                    * if branches.is_empty() {
+                        0
+                    } else {
+                        trunk.in_dim()
+                    }
+            ],
+            branch_dx: branches
+                .iter()
+                .map(|b| vec![0.0; batch * b.mlp.in_dim()])
+                .collect(),
+            trunk: trunk.cache(batch),
+        }
+    }
+
+    /// Forward pass of `n` rows of `x` (`[n, in_dim]`); returns the output `[n, out_dim]`.
+    pub fn forward<'c>(&self, x: &[f32], n: usize, cache: &'c mut NetCache) -> &'c [f32] {
+        assert!(
+            n <= cache.batch,
+            "network forward: batch {n} exceeds cache {}",
+            cache.batch
+        );
+        match &self.arch {
+            Arch::Plain(m) => m.forward(&self.params, x, n, &mut cache.trunk),
+            Arch::Branched { branches, trunk } => {
+                let cat = trunk.in_dim();
+                let mut col0 = 0;
+                for (k, b) in branches.iter().enumerate() {
+                    gather(x, self.in_dim, n, &b.cols, &mut cache.branch_in[k]);
+                    b.mlp.forward(
+                        &self.params,
+                        &cache.branch_in[k],
+                        n,
+                        &mut cache.branch_caches[k],
+                    );
+                    let w = b.mlp.out_dim();
+                    let h = cache.branch_caches[k].output(n);
+                    for i in 0..n {
+                        cache.concat[i * cat + col0..i * cat + col0 + w]
+                            .copy_from_slice(&h[i * w..(i + 1) * w]);
+                    }
+                    col0 += w;
+                }
+                trunk.forward(&self.params, &cache.concat, n, &mut cache.trunk);
+            }
+        }
+        cache.trunk.output(n)
+    }
+
+    /// `∂L/∂y` buffer to fill before [`Network::backward`] (`[batch, out_dim]`).
+    pub fn output_grad_mut<'c>(&self, cache: &'c mut NetCache) -> &'c mut [f32] {
+        cache.trunk.output_grad_mut()
+    }
+
+    /// Backward pass of the last forward (same `x`, `n`). Overwrites `grads` (layout of
+    /// `params`) if given and writes `∂L/∂x` `[n, in_dim]` into `dx` if given.
+    pub fn backward(
+        &self,
+        x: &[f32],
+        n: usize,
+        cache: &mut NetCache,
+        mut grads: Option<&mut [f32]>,
+        dx: Option<&mut [f32]>,
+    ) {
+        match &self.arch {
+            Arch::Plain(m) => m.backward(&self.params, x, n, &mut cache.trunk, grads, dx),
+            Arch::Branched { branches, trunk } => {
+                let cat = trunk.in_dim();
+                let cg = &mut cache.concat_grad[..n * cat];
+                trunk.backward(
+                    &self.params,
+                    &cache.concat,
+                    n,
+                    &mut cache.trunk,
+                    grads.as_deref_mut(),
+                    Some(cg),
+                );
+                let mut dx = dx;
+                if let Some(d) = dx.as_deref_mut() {
+                    d[..n * self.in_dim].iter_mut().for_each(|v| *v = 0.0);
+                }
+                let mut col0 = 0;
+                for (k, b) in branches.iter().enumerate() {
+                    let w = b.mlp.out_dim();
+                    let og = cache.branch_caches[k].output_grad_mut();
+                    for i in 0..n {
+                        og[i * w..(i + 1) * w].copy_from_slice(
+                            &cache.concat_grad[i * cat + col0..i * cat + col0 + w],
+                        );
+                    }
+                    col0 += w;
+                    let bdx = dx.is_some().then_some(&mut cache.branch_dx[k][..]);
+                    let xin = &cache.branch_in[k];
+                    b.mlp.backward(
+                        &self.params,
+                        xin,
+                        n,
+                        &mut cache.branch_caches[k],
+                        grads.as_deref_mut(),
+                        bdx,
+                    );
+                    if let Some(d) = dx.as_deref_mut() {
+                        scatter_add(&cache.branch_dx[k], self.in_dim, n, &b.cols, d);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `out[i, :] = concat_r x[i, r]` for the column ranges `cols`.
+fn gather(x: &[f32], d: usize, n: usize, cols: &[Range<usize>], out: &mut [f32]) {
+    let w: usize = cols.iter().map(|r| r.len()).sum();
+    for i in 0..n {
+        let mut j = 0;
+        for r in cols {
+            out[i * w + j..i * w + j + r.len()].copy_from_slice(&x[i * d + r.start..i * d + r.end]);
+            j += r.len();
+        }
+    }
+}
+
+/// `dx[i, r] += g[i, ·]` for the column ranges `cols` (inverse of [`gather`]).
+fn scatter_add(g: &[f32], d: usize, n: usize, cols: &[Range<usize>], dx: &mut [f32]) {
+    let w: usize = cols.iter().map(|r| r.len()).sum();
+    for i in 0..n {
+        let mut j = 0;
+        for r in cols {
+            let src = &g[i * w + j..i * w + j + r.len()];
+            dx[i * d + r.start..i * d + r.end]
+                .iter_mut()
+                .zip(src)
+                .for_each(|(a, b)| *a += b);
+            j += r.len();
+        }
+    }
+}

@@ -1,0 +1,109 @@
+//! Fused in-place Adam, Polyak averaging and gradient-norm clipping over flat vectors.
+//!
+//! Adam (Kingma & Ba 2015, PyTorch form), step `t ≥ 1`:
+//! `m ← β₁m + (1−β₁)g`, `v ← β₂v + (1−β₂)g²`,
+//! `θ ← θ − lr/(1−β₁ᵗ) · m / (√v/√(1−β₂ᵗ) + ε)`.
+//!
+//! Polyak (soft target update, Algorithm 1 line 17): `θ' ← τθ + (1−τ)θ'`.
+
+/// Adam hyperparameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdamConfig {
+    /// Learning rate.
+    pub lr: f32,
+    /// First-moment decay β₁ (default 0.9).
+    pub beta1: f32,
+    /// Second-moment decay β₂ (default 0.999).
+    pub beta2: f32,
+    /// Denominator ε (default 1e-8).
+    pub eps: f32,
+}
+
+impl AdamConfig {
+    /// PyTorch defaults with learning rate `lr`.
+    pub fn with_lr(lr: f32) -> Self {
+        Self {
+            lr,
+            beta1: 0.9,
+            beta2: 0.999,
+            eps: 1e-8,
+        }
+    }
+}
+
+/// Adam state for one flat parameter vector.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Adam {
+    /// Hyperparameters.
+    pub cfg: AdamConfig,
+    /// First moments.
+    pub m: Vec<f32>,
+    /// Second moments.
+    pub v: Vec<f32>,
+    /// Steps taken.
+    pub t: u64,
+}
+
+impl Adam {
+    /// Zero state for `n` parameters.
+    pub fn new(n: usize, cfg: AdamConfig) -> Self {
+        Self {
+            cfg,
+            m: vec![0.0; n],
+            v: vec![0.0; n],
+            t: 0,
+        }
+    }
+
+    /// One fused step on `params` with gradient `grads` (same length).
+    pub fn step(&mut self, params: &mut [f32], grads: &[f32]) {
+        assert!(
+            params.len() == self.m.len() && grads.len() == self.m.len(),
+            "adam: length mismatch"
+        );
+        self.t += 1;
+        let AdamConfig {
+            lr,
+            beta1: b1,
+            beta2: b2,
+            eps,
+        } = self.cfg;
+        let bc1 = 1.0 - (b1 as f64).powi(self.t as i32);
+        let bc2 = 1.0 - (b2 as f64).powi(self.t as i32);
+        let step = (lr as f64 / bc1) as f32;
+        let inv_sqrt_bc2 = (1.0 / bc2.sqrt()) as f32;
+        for (((p, &g), m), v) in params
+            .iter_mut()
+            .zip(grads)
+            .zip(&mut self.m)
+            .zip(&mut self.v)
+        {
+            *m = b1 * *m + (1.0 - b1) * g;
+            *v = b2 * *v + (1.0 - b2) * g * g;
+            *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
+        }
+    }
+}
+
+/// Soft target update `target ← τ·source + (1−τ)·target`.
+pub fn polyak(target: &mut [f32], source: &[f32], tau: f32) {
+    assert_eq!(target.len(), source.len(), "polyak: length mismatch");
+    target
+        .iter_mut()
+        .zip(source)
+        .for_each(|(t, &s)| *t += tau * (s - *t));
+}
+
+/// Scales `grads` so that its L2 norm is at most `max_norm`; returns the norm before clipping.
+pub fn clip_grad_norm(grads: &mut [f32], max_norm: f32) -> f32 {
+    let norm = grads
+        .iter()
+        .map(|g| (*g as f64) * (*g as f64))
+        .sum::<f64>()
+        .sqrt() as f32;
+    if norm > max_norm && norm > 0.0 {
+        let s = max_norm / (norm + 1e-6);
+        grads.iter_mut().for_each(|g| *g *= s);
+    }
+    norm
+}
