@@ -21,6 +21,8 @@ pub struct PhysicsOptions {
     pub timestep: f64,
     /// MuJoCo integrator name. Default `implicitfast`.
     pub integrator: &'static str,
+    /// Weld the torso to the world (no free joint): for servo bench tests. Default false.
+    pub fixed_base: bool,
 }
 
 impl Default for PhysicsOptions {
@@ -28,6 +30,7 @@ impl Default for PhysicsOptions {
         Self {
             timestep: 0.002,
             integrator: "implicitfast",
+            fixed_base: false,
         }
     }
 }
@@ -82,11 +85,13 @@ pub fn scene_xml(
         "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>"
     );
     write_ground(&mut x, ground);
-    write_robot(&mut x, spec);
+    write_robot(&mut x, spec, opts.fixed_base);
     let _ = writeln!(x, "  </worldbody>");
     write_actuators(&mut x);
     write_sensors(&mut x);
-    write_keyframe(&mut x, spec, &q);
+    if !opts.fixed_base {
+        write_keyframe(&mut x, spec, &q);
+    }
     let _ = writeln!(x, "</mujoco>");
     Ok(x)
 }
@@ -166,14 +171,17 @@ fn write_ground(x: &mut String, ground: &Ground) {
     }
 }
 
-fn write_robot(x: &mut String, spec: &RobotSpec) {
+fn write_robot(x: &mut String, spec: &RobotSpec, fixed_base: bool) {
     let h = spec.torso_half;
-    let _ = writeln!(
-        x,
-        "    <body name=\"torso\" pos=\"0 0 {}\">",
+    let z = if fixed_base {
+        0.5
+    } else {
         spec.stance_height + 0.005
-    );
-    let _ = writeln!(x, "      <freejoint name=\"root\"/>");
+    };
+    let _ = writeln!(x, "    <body name=\"torso\" pos=\"0 0 {z}\">");
+    if !fixed_base {
+        let _ = writeln!(x, "      <freejoint name=\"root\"/>");
+    }
     let _ = writeln!(x, "      <site name=\"imu\" pos=\"0 0 0\" size=\"0.01\"/>");
     let _ = writeln!(
         x,

@@ -219,12 +219,16 @@ impl Sim {
             || self.data.qvel().iter().any(|v| !v.is_finite())
     }
 
-    /// Put the robot at (x, y, z) with yaw [rad], joints at `q`, at rest, servo targets = `q`.
+    /// Put the robot at (x, y, z) with yaw [rad], joints at `q`, at rest, servo targets = `q`
+    /// (the pose is ignored on a fixed-base model).
     pub fn place(&mut self, pos: [f64; 3], yaw: f64, q: &[f64; 18]) {
         self.data.reset();
         let (s, c) = (0.5 * yaw).sin_cos();
+        let free = self.data.model().ffi().nq as usize > 18;
         let qpos = self.data.qpos_mut();
-        qpos[..7].copy_from_slice(&[pos[0], pos[1], pos[2], c, 0.0, 0.0, s]);
+        if free {
+            qpos[..7].copy_from_slice(&[pos[0], pos[1], pos[2], c, 0.0, 0.0, s]);
+        }
         let idx = self.idx.joint_qpos;
         for (a, v) in idx.iter().zip(q) {
             qpos[*a] = *v;
@@ -264,5 +268,20 @@ impl Sim {
         let model = unsafe { self.data.model_mut() };
         model.hfield_data_mut()[adr..adr + n].copy_from_slice(data);
         Ok(())
+    }
+}
+
+impl Sim {
+    /// One control period: servo targets ramp linearly from `from` to `to` over `substeps`
+    /// physics steps (the bus servo's move time), reaching `to` on the last step.
+    pub fn step_control(&mut self, from: &[f64; 18], to: &[f64; 18], substeps: usize) {
+        for k in 1..=substeps {
+            let a = k as f64 / substeps as f64;
+            let ctrl = self.data.ctrl_mut();
+            for j in 0..18 {
+                ctrl[j] = from[j] + a * (to[j] - from[j]);
+            }
+            self.data.step();
+        }
     }
 }

@@ -1,0 +1,174 @@
+//! The scripted tripod gait: the non-learning baseline and the proof that the model walks.
+//!
+//! Legs LF, RM, LR (tripod 0) and RF, LM, RR (tripod 1) alternate. Over one period each
+//! foot spends half the cycle in stance, sliding linearly backward by `stride` in the torso
+//! frame, and half in swing, returning forward on a smooth (cosine) profile lifted by
+//! `step_height·sin(π s)`. The torso therefore advances `stride` per half period: nominal
+//! speed = 2·stride / period. Joint targets come from per-leg inverse kinematics.
+
+use serde::{Deserialize, Serialize};
+
+use crate::kinematics::{leg_ik, IkError};
+use crate::robot::RobotSpec;
+
+/// Parameters of the tripod gait.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TripodParams {
+    /// Foot travel during one stance phase [m]. Default 0.040 (stock JetHexa controller).
+    pub stride: f64,
+    /// Peak foot lift during swing [m]. Default 0.015 (stock controller).
+    pub step_height: f64,
+    /// Full gait cycle [s]. Default 0.8.
+    pub period: f64,
+    /// Height of the coxa plane above flat ground [m]. Default 0.10 (the model's neutral).
+    pub body_height: f64,
+    /// Radial distance of the foot centre from the coxa axis [m]. Default 0.12.
+    pub stance_radius: f64,
+    /// Time over which the stride ramps up from zero at the start [s]. Default 0.5.
+    pub ramp_time: f64,
+}
+
+impl Default for TripodParams {
+    fn default() -> Self {
+        Self {
+            stride: 0.040,
+            step_height: 0.015,
+            period: 0.8,
+            body_height: 0.10,
+            stance_radius: 0.12,
+            ramp_time: 0.5,
+        }
+    }
+}
+
+impl TripodParams {
+    /// A fast preset near the robot's servo-speed limit, aimed at the paper's 0.4 m/s
+    /// (stride 120 mm, period 0.5 s, step 25 mm, body 0.09 m: the facts file's sweep).
+    pub fn fast() -> Self {
+        Self {
+            stride: 0.120,
+            step_height: 0.025,
+            period: 0.5,
+            body_height: 0.09,
+            ..Self::default()
+        }
+    }
+
+    /// Nominal forward speed [m/s] = 2·stride / period.
+    pub fn nominal_speed(&self) -> f64 {
+        2.0 * self.stride / self.period
+    }
+
+    /// Check ranges; the error names the field.
+    pub fn validate(&self) -> Result<(), String> {
+        let checks = [
+            ("stride", self.stride, 0.0, 0.2),
+            ("step_height", self.step_height, 0.0, 0.08),
+            ("period", self.period, 0.1, 5.0),
+            ("body_height", self.body_height, 0.04, 0.18),
+            ("stance_radius", self.stance_radius, 0.06, 0.19),
+            ("ramp_time", self.ramp_time, 0.0, 10.0),
+        ];
+        for (name, v, lo, hi) in checks {
+            if !(lo..=hi).contains(&v) {
+                return Err(format!(
+                    "gait parameter `{name}` = {v} outside [{lo}, {hi}]"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Foot offset (along the walking direction, up) of one leg at gait phase `phase` ∈ [0, 1),
+/// where the leg swings during [0, 0.5) and stands during [0.5, 1).
+fn foot_offset(phase: f64, stride: f64, step_height: f64) -> (f64, f64) {
+    use std::f64::consts::PI;
+    if phase < 0.5 {
+        let s = phase / 0.5;
+        (-0.5 * stride * (PI * s).cos(), step_height * (PI * s).sin())
+    } else {
+        let s = (phase - 0.5) / 0.5;
+        (0.5 * stride - stride * s, 0.0)
+    }
+}
+
+/// The tripod gait controller: time → 18 joint targets.
+#[derive(Debug, Clone)]
+pub struct TripodGait {
+    spec: RobotSpec,
+    params: TripodParams,
+}
+
+impl TripodGait {
+    /// A controller for `spec` with `params`.
+    pub fn new(spec: RobotSpec, params: TripodParams) -> Self {
+        Self { spec, params }
+    }
+
+    /// The gait parameters.
+    pub fn params(&self) -> &TripodParams {
+        &self.params
+    }
+
+    /// Joint targets [rad] at time `t` [s] since the gait started.
+    pub fn targets(&self, t: f64) -> Result<[f64; 18], IkError> {
+        let p = &self.params;
+        let ramp = if p.ramp_time > 0.0 {
+            (t / p.ramp_time).min(1.0)
+        } else {
+            1.0
+        };
+        let mut q = [0.0; 18];
+        for (i, leg) in self.spec.legs.iter().enumerate() {
+            let phase = (t / p.period + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
+            let (dx, dz) = foot_offset(phase, p.stride * ramp, p.step_height * ramp);
+            let (s, c) = leg.rest_yaw.sin_cos();
+            let target = [
+                leg.hip[0] + p.stance_radius * c + dx,
+                leg.hip[1] + p.stance_radius * s,
+                -(p.body_height - self.spec.foot_radius) + dz,
+            ];
+            q[3 * i..3 * i + 3].copy_from_slice(&leg_ik(&self.spec, leg, target)?);
+        }
+        Ok(q)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn foot_path_is_continuous_and_closed() {
+        let (s, h) = (0.1, 0.02);
+        let n = 1000;
+        let mut prev = foot_offset(0.0, s, h);
+        for i in 1..=n {
+            let cur = foot_offset(i as f64 / n as f64 % 1.0, s, h);
+            assert!(
+                (cur.0 - prev.0).abs() < 2e-3 && (cur.1 - prev.1).abs() < 2e-3,
+                "jump at {i}"
+            );
+            prev = cur;
+        }
+    }
+
+    #[test]
+    fn stance_moves_foot_backward_by_stride() {
+        let (a, _) = foot_offset(0.5, 0.1, 0.02);
+        let (b, z) = foot_offset(0.999_999, 0.1, 0.02);
+        assert!((a - b - 0.1).abs() < 1e-5 && z == 0.0);
+    }
+
+    #[test]
+    fn both_presets_are_reachable() {
+        for p in [TripodParams::default(), TripodParams::fast()] {
+            let g = TripodGait::new(RobotSpec::jethexa(), p);
+            for i in 0..100 {
+                g.targets(i as f64 * 0.01).expect("reachable");
+            }
+        }
+    }
+}
