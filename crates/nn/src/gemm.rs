@@ -72,6 +72,11 @@ impl Threads {
         Ok(Self { pool, n })
     }
 
+    /// The one-thread budget (no pool).
+    pub fn single() -> Self {
+        Self { pool: None, n: 1 }
+    }
+
     /// Number of threads.
     pub fn count(&self) -> usize {
         self.n

@@ -200,6 +200,15 @@ impl MlpCache {
         &last[..n * last.len() / self.batch.max(1)]
     }
 
+    /// The last forward's output `[n, out]` together with the `∂L/∂Y` buffer `[batch, out]`.
+    pub fn output_and_grad_mut(&mut self, n: usize) -> (&[f32], &mut [f32]) {
+        let out = self.acts.last().map_or(0, |v| v.len() / self.batch.max(1));
+        match (self.acts.last(), self.deltas.last_mut()) {
+            (Some(y), Some(d)) => (&y[..n * out], d.as_mut_slice()),
+            _ => (&[], &mut []),
+        }
+    }
+
     /// Buffer for `∂L/∂Y` of the output layer, `[batch, out]` (use the first `n` rows).
     pub fn output_grad_mut(&mut self) -> &mut [f32] {
         self.deltas

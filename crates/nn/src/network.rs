@@ -321,6 +321,15 @@ impl Network {
         cache.trunk.output_grad_mut()
     }
 
+    /// The last forward's output `[n, out_dim]` and the `∂L/∂y` buffer, borrowed together.
+    pub fn output_and_grad_mut<'c>(
+        &self,
+        cache: &'c mut NetCache,
+        n: usize,
+    ) -> (&'c [f32], &'c mut [f32]) {
+        cache.trunk.output_and_grad_mut(n)
+    }
+
     /// Backward pass of the last forward (same `x`, `n`). Overwrites `grads` (layout of
     /// `params`) if given and writes `∂L/∂x` `[n, in_dim]` into `dx` if given.
     pub fn backward(
@@ -374,6 +383,13 @@ impl Network {
                 }
             }
         }
+    }
+}
+
+impl NetCache {
+    /// Maximum batch.
+    pub fn batch(&self) -> usize {
+        self.batch
     }
 }
 

@@ -1,1 +1,38 @@
-//! hexapod-rl
+//! `hexapod-rl`: replay and rollout buffers, SAC, TD3, PPO, checkpoints, the pendulum test
+//! task and the learner benchmark.
+//!
+//! The learners train against the [`VecEnv`] trait (f32, actions in `[-1, 1]`, auto-reset with
+//! the final observation kept for bootstrapping truncations). Training loops are library
+//! functions driven in chunks by the caller ([`OffPolicyTrainer::run`], [`ppo::PpoTrainer`]),
+//! with a hook receiving episode ends and per-update losses.
+
+pub mod critic;
+pub mod env;
+pub mod nets;
+pub mod offpolicy;
+pub mod pendulum;
+pub mod replay;
+pub mod sac;
+
+pub use env::{StepBatch, VecEnv};
+pub use nets::{ActorArch, BranchConfig};
+pub use offpolicy::{
+    evaluate, EvalResult, OffPolicyAgent, OffPolicyTrainer, Policy, ReplayConfig, TrainEvent,
+};
+pub use pendulum::Pendulum;
+pub use replay::{Batch, ReplayBuffer};
+pub use sac::{Sac, SacConfig, SacLosses};
+
+/// Errors of building or running a learner.
+#[derive(Debug, thiserror::Error)]
+pub enum RlError {
+    /// Invalid network specification.
+    #[error("network: {0}")]
+    Net(#[from] hexapod_nn::NetError),
+    /// The thread pool could not start.
+    #[error("thread pool: {0}")]
+    Threads(#[from] rayon::ThreadPoolBuildError),
+    /// Invalid configuration value.
+    #[error("config: {0}")]
+    Config(String),
+}

@@ -1,0 +1,236 @@
+//! Twin Q critics with Polyak targets, shared by SAC and TD3.
+//!
+//! Each critic maps `[s ‖ a]` (`[n, obs_dim + act_dim]`) to `Q` (`[n, 1]`). The critic loss is
+//! the paper's eq. 4, `J_Q(θ_i) = mean ½(Q_θi(s,a) − ŷ)²`, whose gradient w.r.t. the output
+//! is `(Q − ŷ)/n`. When the learner runs on more than one thread the two critics are computed
+//! concurrently (`rayon::join`), each of them also splitting its products.
+
+use hexapod_nn::{polyak, Activation, Adam, AdamConfig, NetCache, NetError, NetSpec, Network};
+use rand::Rng;
+
+/// One Q network, its target, optimiser and buffers.
+#[derive(Clone, Debug)]
+pub struct QNet {
+    /// Online parameters θ_i.
+    pub net: Network,
+    /// Target parameters θ'_i.
+    pub target: Network,
+    /// Adam state of `net`.
+    pub opt: Adam,
+    grads: Vec<f32>,
+    cache: NetCache,
+    dsa: Vec<f32>,
+}
+
+/// Which critic outputs feed the actor's gradient.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ActorQ {
+    /// `min(Q1, Q2)` per sample (SAC, eq. 9).
+    Min,
+    /// `Q1` only (TD3).
+    First,
+}
+
+/// Two critics and a shared `[s ‖ a]` input buffer.
+#[derive(Clone, Debug)]
+pub struct TwinCritic {
+    /// The two critics.
+    pub q: [QNet; 2],
+    obs_dim: usize,
+    act_dim: usize,
+    sa: Vec<f32>,
+    q_out: [Vec<f32>; 2],
+}
+
+/// Critic losses of one update.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct CriticLosses {
+    /// `J_Q(θ_1)`.
+    pub qf1_loss: f32,
+    /// `J_Q(θ_2)`.
+    pub qf2_loss: f32,
+    /// Batch mean of `Q_θ1(s, a)`.
+    pub qf1_mean: f32,
+}
+
+fn par<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
+    if rayon::current_thread_index().is_some() && rayon::current_num_threads() > 1 {
+        rayon::join(a, b)
+    } else {
+        (a(), b())
+    }
+}
+
+/// `J_Q = mean ½(q − y)²` (eq. 4); writes `∂J/∂q = (q − y)/n` into `dq`.
+pub fn critic_loss(q: &[f32], y: &[f32], dq: &mut [f32]) -> f32 {
+    let n = q.len() as f32;
+    let mut loss = 0.0;
+    for ((d, &q), &y) in dq.iter_mut().zip(q).zip(y) {
+        loss += 0.5 * (q - y) * (q - y);
+        *d = (q - y) / n;
+    }
+    loss / n
+}
+
+impl QNet {
+    fn new(
+        inp: usize,
+        hidden: &[usize],
+        batch: usize,
+        lr: f32,
+        rng: &mut impl Rng,
+    ) -> Result<Self, NetError> {
+        let net = Network::new(
+            &NetSpec::Plain {
+                inp,
+                hidden: hidden.to_vec(),
+                out: 1,
+            },
+            Activation::Identity,
+            rng,
+        )?;
+        Ok(Self {
+            target: net.clone(),
+            opt: Adam::new(net.num_params(), AdamConfig::with_lr(lr)),
+            grads: vec![0.0; net.num_params()],
+            cache: net.cache(batch),
+            dsa: vec![0.0; batch * inp],
+            net,
+        })
+    }
+
+    /// Forward of `sa` through the online (or target) network into `out`.
+    fn forward(&mut self, sa: &[f32], n: usize, target: bool, out: &mut [f32]) {
+        let net = if target { &self.target } else { &self.net };
+        out[..n].copy_from_slice(net.forward(sa, n, &mut self.cache));
+    }
+
+    /// One Adam step on `J_Q` for targets `y`; returns the loss and mean Q.
+    fn fit(&mut self, sa: &[f32], y: &[f32], q: &mut [f32]) -> (f32, f32) {
+        let n = y.len();
+        self.forward(sa, n, false, q);
+        let loss = critic_loss(
+            &q[..n],
+            y,
+            &mut self.net.output_grad_mut(&mut self.cache)[..n],
+        );
+        self.net
+            .backward(sa, n, &mut self.cache, Some(&mut self.grads), None);
+        self.opt.step(&mut self.net.params, &self.grads);
+        (loss, q[..n].iter().sum::<f32>() / n as f32)
+    }
+}
+
+impl TwinCritic {
+    /// Two critics `[obs_dim + act_dim] → hidden… → 1`, targets initialised to the online nets.
+    pub fn new(
+        obs_dim: usize,
+        act_dim: usize,
+        hidden: &[usize],
+        batch: usize,
+        lr: f32,
+        rng: &mut impl Rng,
+    ) -> Result<Self, NetError> {
+        let inp = obs_dim + act_dim;
+        Ok(Self {
+            q: [
+                QNet::new(inp, hidden, batch, lr, rng)?,
+                QNet::new(inp, hidden, batch, lr, rng)?,
+            ],
+            obs_dim,
+            act_dim,
+            sa: vec![0.0; batch * inp],
+            q_out: [vec![0.0; batch], vec![0.0; batch]],
+        })
+    }
+
+    /// Writes `[s ‖ a]` rows into the input buffer.
+    pub fn set_inputs(&mut self, obs: &[f32], act: &[f32], n: usize) {
+        let (o, a) = (self.obs_dim, self.act_dim);
+        for i in 0..n {
+            self.sa[i * (o + a)..i * (o + a) + o].copy_from_slice(&obs[i * o..(i + 1) * o]);
+            self.sa[i * (o + a) + o..(i + 1) * (o + a)].copy_from_slice(&act[i * a..(i + 1) * a]);
+        }
+    }
+
+    /// `min(Q'_1, Q'_2)` of the current inputs through the target networks (eq. 5).
+    pub fn target_min(&mut self, n: usize, out: &mut [f32]) {
+        self.forward_both(n, true);
+        for i in 0..n {
+            out[i] = self.q_out[0][i].min(self.q_out[1][i]);
+        }
+    }
+
+    fn forward_both(&mut self, n: usize, target: bool) {
+        let sa = &self.sa;
+        let [q1, q2] = &mut self.q;
+        let [o1, o2] = &mut self.q_out;
+        par(
+            || q1.forward(sa, n, target, o1),
+            || q2.forward(sa, n, target, o2),
+        );
+    }
+
+    /// One Adam step of both critics towards `y` on the current inputs (eq. 4).
+    pub fn fit(&mut self, y: &[f32]) -> CriticLosses {
+        let sa = &self.sa;
+        let [q1, q2] = &mut self.q;
+        let [o1, o2] = &mut self.q_out;
+        let ((l1, m1), (l2, _)) = par(|| q1.fit(sa, y, o1), || q2.fit(sa, y, o2));
+        CriticLosses {
+            qf1_loss: l1,
+            qf2_loss: l2,
+            qf1_mean: m1,
+        }
+    }
+
+    /// Online `Q(s,a)` of the current inputs and `∂(scale·Q_sel)/∂a` into `da` (`[n, act_dim]`),
+    /// where `Q_sel` is [`ActorQ`]; returns the batch mean of `Q_sel`. Parameter gradients are
+    /// not computed.
+    pub fn action_grad(&mut self, n: usize, which: ActorQ, scale: f32, da: &mut [f32]) -> f32 {
+        self.forward_both(n, false);
+        let mut mean = 0.0;
+        for i in 0..n {
+            let (a, b) = (self.q_out[0][i], self.q_out[1][i]);
+            let first = which == ActorQ::First || a <= b;
+            mean += if first { a } else { b };
+            let [q1, q2] = &mut self.q;
+            q1.net.output_grad_mut(&mut q1.cache)[i] = if first { scale } else { 0.0 };
+            q2.net.output_grad_mut(&mut q2.cache)[i] = if first { 0.0 } else { scale };
+        }
+        let sa = &self.sa;
+        let [q1, q2] = &mut self.q;
+        let skip2 = which == ActorQ::First;
+        par(
+            || {
+                q1.net
+                    .backward(sa, n, &mut q1.cache, None, Some(&mut q1.dsa))
+            },
+            || {
+                (!skip2).then(|| {
+                    q2.net
+                        .backward(sa, n, &mut q2.cache, None, Some(&mut q2.dsa))
+                })
+            },
+        );
+        let (o, a) = (self.obs_dim, self.act_dim);
+        for i in 0..n {
+            for j in 0..a {
+                let g2 = if skip2 {
+                    0.0
+                } else {
+                    self.q[1].dsa[i * (o + a) + o + j]
+                };
+                da[i * a + j] = self.q[0].dsa[i * (o + a) + o + j] + g2;
+            }
+        }
+        mean / n as f32
+    }
+
+    /// Soft target update of both critics, `θ' ← τθ + (1−τ)θ'`.
+    pub fn update_targets(&mut self, tau: f32) {
+        for q in &mut self.q {
+            polyak(&mut q.target.params, &q.net.params, tau);
+        }
+    }
+}

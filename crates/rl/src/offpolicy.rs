@@ -1,0 +1,233 @@
+//! The off-policy training loop shared by SAC and TD3 (Algorithm 1, lines 3–20).
+//!
+//! Each call of [`OffPolicyTrainer::run`] advances a given number of vector steps: act
+//! (uniform random actions before `learning_starts`), step all envs, store every transition
+//! (with the final observation of ended episodes as `s'`), then run
+//! `updates_per_step × num_envs` gradient steps on uniform minibatches. The caller drives the
+//! loop in chunks and checkpoints/evaluates between them; a hook sees every episode end and
+//! every update's losses and may stop the run.
+
+use crate::env::{StepBatch, VecEnv};
+use crate::replay::{Batch, ReplayBuffer};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::ops::ControlFlow;
+
+/// Replay buffer and update schedule.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ReplayConfig {
+    /// Replay capacity [transitions] (default 10⁶, Haarnoja et al. 2018).
+    pub buffer_size: usize,
+    /// Minibatch size [transitions] (default 256).
+    pub batch_size: usize,
+    /// Env transitions of uniform random actions before the first update (default 10⁴).
+    pub learning_starts: u64,
+    /// Gradient steps per env transition (default 1, Algorithm 1).
+    pub updates_per_step: usize,
+}
+
+impl Default for ReplayConfig {
+    fn default() -> Self {
+        Self {
+            buffer_size: 1_000_000,
+            batch_size: 256,
+            learning_starts: 10_000,
+            updates_per_step: 1,
+        }
+    }
+}
+
+/// What an off-policy learner exposes to the shared loop.
+pub trait OffPolicyAgent {
+    /// Per-update metrics.
+    type Losses;
+    /// Exploration actions for `n` rows of `obs` into `out` (`[n, act_dim]`, in `[-1, 1]`).
+    fn act_explore(&mut self, obs: &[f32], n: usize, out: &mut [f32]);
+    /// One gradient step on a minibatch.
+    fn update(&mut self, batch: &Batch) -> Self::Losses;
+    /// The learner's random generator (random warm-up actions, minibatch sampling).
+    fn rng(&mut self) -> &mut ChaCha8Rng;
+}
+
+/// Something that maps observations to deterministic actions (evaluation, export).
+pub trait Policy {
+    /// Deterministic actions for `n` rows of `obs` into `out` (`[n, act_dim]`).
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]);
+}
+
+/// An event reported to the hook.
+#[derive(Debug)]
+pub enum TrainEvent<'a, L> {
+    /// An episode of env `env` ended.
+    EpisodeEnd {
+        /// Env transitions so far.
+        env_steps: u64,
+        /// Undiscounted return.
+        ret: f32,
+        /// Length [steps].
+        len: u32,
+    },
+    /// A gradient step happened.
+    Update {
+        /// Env transitions so far.
+        env_steps: u64,
+        /// Gradient steps so far.
+        updates: u64,
+        /// Its metrics.
+        losses: &'a L,
+    },
+}
+
+/// Loop state that persists between chunks.
+#[derive(Clone, Debug)]
+pub struct OffPolicyTrainer {
+    /// Schedule.
+    pub cfg: ReplayConfig,
+    /// Replay memory M.
+    pub replay: ReplayBuffer,
+    /// Env transitions so far.
+    pub env_steps: u64,
+    /// Gradient steps so far.
+    pub updates: u64,
+    obs: Vec<f32>,
+    act: Vec<f32>,
+    step: StepBatch,
+    batch: Batch,
+    ep_ret: Vec<f32>,
+    ep_len: Vec<u32>,
+}
+
+impl OffPolicyTrainer {
+    /// Allocates the replay buffer and resets `env` with `seed`.
+    pub fn new<E: VecEnv>(cfg: ReplayConfig, env: &mut E, seed: u64) -> Result<Self, E::Error> {
+        let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        let mut obs = vec![0.0; n * o];
+        env.reset(seed, &mut obs)?;
+        Ok(Self {
+            replay: ReplayBuffer::new(cfg.buffer_size.max(1), o, a),
+            batch: Batch::new(cfg.batch_size.max(1), o, a),
+            cfg,
+            env_steps: 0,
+            updates: 0,
+            obs,
+            act: vec![0.0; n * a],
+            step: StepBatch::new(n, o),
+            ep_ret: vec![0.0; n],
+            ep_len: vec![0; n],
+        })
+    }
+
+    /// Runs `vector_steps` vector steps. Returns `Ok(Break)` if the hook asked to stop.
+    pub fn run<E: VecEnv, A: OffPolicyAgent>(
+        &mut self,
+        agent: &mut A,
+        env: &mut E,
+        vector_steps: u64,
+        hook: &mut dyn FnMut(TrainEvent<'_, A::Losses>) -> ControlFlow<()>,
+    ) -> Result<ControlFlow<()>, E::Error> {
+        let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        for _ in 0..vector_steps {
+            if self.env_steps < self.cfg.learning_starts {
+                let rng = agent.rng();
+                self.act
+                    .iter_mut()
+                    .for_each(|v| *v = rng.gen_range(-1.0..1.0));
+            } else {
+                agent.act_explore(&self.obs, n, &mut self.act);
+            }
+            env.step(&self.act, &mut self.step)?;
+            for i in 0..n {
+                let s = &self.step;
+                let next = if s.done(i) {
+                    &s.final_obs[i * o..(i + 1) * o]
+                } else {
+                    &s.obs[i * o..(i + 1) * o]
+                };
+                let (obs_i, act_i) = (&self.obs[i * o..(i + 1) * o], &self.act[i * a..(i + 1) * a]);
+                self.replay.push(
+                    obs_i,
+                    act_i,
+                    s.reward[i],
+                    next,
+                    s.terminated[i],
+                    s.truncated[i],
+                );
+                self.ep_ret[i] += s.reward[i];
+                self.ep_len[i] += 1;
+                self.env_steps += 1;
+                if s.done(i) {
+                    let ev = TrainEvent::EpisodeEnd {
+                        env_steps: self.env_steps,
+                        ret: self.ep_ret[i],
+                        len: self.ep_len[i],
+                    };
+                    (self.ep_ret[i], self.ep_len[i]) = (0.0, 0);
+                    if hook(ev).is_break() {
+                        return Ok(ControlFlow::Break(()));
+                    }
+                }
+            }
+            self.obs.copy_from_slice(&self.step.obs);
+            if self.env_steps >= self.cfg.learning_starts && self.replay.len > 0 {
+                for _ in 0..self.cfg.updates_per_step * n {
+                    self.replay.sample(agent.rng(), &mut self.batch);
+                    let losses = agent.update(&self.batch);
+                    self.updates += 1;
+                    let ev = TrainEvent::Update {
+                        env_steps: self.env_steps,
+                        updates: self.updates,
+                        losses: &losses,
+                    };
+                    if hook(ev).is_break() {
+                        return Ok(ControlFlow::Break(()));
+                    }
+                }
+            }
+        }
+        Ok(ControlFlow::Continue(()))
+    }
+}
+
+/// Mean and per-episode undiscounted returns of `episodes` deterministic episodes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EvalResult {
+    /// Mean return.
+    pub mean_return: f32,
+    /// Per-episode returns.
+    pub returns: Vec<f32>,
+}
+
+/// Runs `policy` deterministically until `episodes` episodes have ended (first to end count).
+pub fn evaluate<E: VecEnv>(
+    policy: &mut dyn Policy,
+    env: &mut E,
+    episodes: usize,
+    seed: u64,
+) -> Result<EvalResult, E::Error> {
+    let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+    let mut obs = vec![0.0; n * o];
+    let mut act = vec![0.0; n * a];
+    let mut step = StepBatch::new(n, o);
+    let mut ret = vec![0.0f32; n];
+    let mut returns = Vec::with_capacity(episodes);
+    env.reset(seed, &mut obs)?;
+    while returns.len() < episodes {
+        policy.act_deterministic(&obs, n, &mut act);
+        env.step(&act, &mut step)?;
+        for i in 0..n {
+            ret[i] += step.reward[i];
+            if step.done(i) && returns.len() < episodes {
+                returns.push(ret[i]);
+                ret[i] = 0.0;
+            }
+        }
+        obs.copy_from_slice(&step.obs);
+    }
+    let mean_return = returns.iter().sum::<f32>() / returns.len().max(1) as f32;
+    Ok(EvalResult {
+        mean_return,
+        returns,
+    })
+}

@@ -1,0 +1,285 @@
+//! The SAC learner: actor, twin critics with targets, temperature, one gradient step per call.
+//!
+//! Shapes for batch `n`, observation `O`, action `A`: actor `[n, O] → [n, 2A]` (`μ ‖ h`),
+//! critics `[n, O + A] → [n, 1]`. One [`Sac::update`] is Algorithm 1 lines 9–18:
+//! target ŷ (eq. 5) → critic step (eq. 4) → actor step (eq. 9–10) → temperature step
+//! (eq. 11) → Polyak targets.
+
+use super::config::SacConfig;
+use super::update::{actor_objective, alpha_loss, soft_q_target};
+use crate::critic::{ActorQ, CriticLosses, TwinCritic};
+use crate::offpolicy::{OffPolicyAgent, Policy};
+use crate::replay::Batch;
+use crate::RlError;
+use hexapod_nn::tanh_gaussian::{backward_row, mean_action_row, sample_row};
+use hexapod_nn::{Activation, Adam, AdamConfig, NetCache, Network, Threads};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Metrics of one SAC update (CleanRL names).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct SacLosses {
+    /// Critic losses.
+    pub critic: CriticLosses,
+    /// Actor objective `mean(α log π − min Q)`.
+    pub actor_loss: f32,
+    /// Temperature loss (eq. 11).
+    pub alpha_loss: f32,
+    /// Temperature α after the update.
+    pub alpha: f32,
+    /// Batch mean of `log π(a|s)`.
+    pub log_pi: f32,
+}
+
+/// Per-update scratch buffers (allocated once per batch size).
+#[derive(Clone, Debug)]
+struct Scratch {
+    eps: Vec<f32>,
+    act: Vec<f32>,
+    logp: Vec<f32>,
+    min_q: Vec<f32>,
+    y: Vec<f32>,
+    da: Vec<f32>,
+    act_noise: Vec<f32>,
+}
+
+/// The SAC learner state.
+#[derive(Debug)]
+pub struct Sac {
+    /// Configuration.
+    pub cfg: SacConfig,
+    /// Policy network π_φ (`[O] → [2A]`).
+    pub actor: Network,
+    /// Adam state of the actor.
+    pub actor_opt: Adam,
+    /// Twin critics and targets.
+    pub critics: TwinCritic,
+    /// `log α`.
+    pub log_alpha: f32,
+    /// Adam state of `log α`.
+    pub alpha_opt: Adam,
+    /// Target entropy H₀.
+    pub target_entropy: f32,
+    /// Gradient steps taken.
+    pub updates: u64,
+    /// Random generator (noise ε, warm-up actions, minibatches).
+    pub rng: ChaCha8Rng,
+    obs_dim: usize,
+    act_dim: usize,
+    actor_cache: NetCache,
+    actor_grads: Vec<f32>,
+    act_cache: NetCache,
+    s: Scratch,
+    threads: Threads,
+}
+
+impl Sac {
+    /// Builds the networks for `obs_dim` observations and `act_dim` actions, on `threads` threads.
+    pub fn new(
+        cfg: SacConfig,
+        obs_dim: usize,
+        act_dim: usize,
+        threads: usize,
+    ) -> Result<Self, RlError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+        let b = cfg.replay.batch_size.max(1);
+        let actor = cfg
+            .actor
+            .build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;
+        let critics = TwinCritic::new(obs_dim, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
+        let s = Scratch {
+            eps: vec![0.0; b * act_dim],
+            act: vec![0.0; b * act_dim],
+            logp: vec![0.0; b],
+            min_q: vec![0.0; b],
+            y: vec![0.0; b],
+            da: vec![0.0; b * act_dim],
+            act_noise: vec![0.0; act_dim],
+        };
+        Ok(Self {
+            actor_opt: Adam::new(actor.num_params(), AdamConfig::with_lr(cfg.lr)),
+            actor_cache: actor.cache(b),
+            actor_grads: vec![0.0; actor.num_params()],
+            act_cache: actor.cache(1),
+            critics,
+            log_alpha: cfg.init_alpha.max(1e-8).ln(),
+            alpha_opt: Adam::new(1, AdamConfig::with_lr(cfg.lr)),
+            target_entropy: cfg.target_entropy.unwrap_or(-(act_dim as f32)),
+            updates: 0,
+            rng,
+            obs_dim,
+            act_dim,
+            actor,
+            s,
+            threads: Threads::new(threads)?,
+            cfg,
+        })
+    }
+
+    /// Observation width.
+    pub fn obs_dim(&self) -> usize {
+        self.obs_dim
+    }
+
+    /// Action width.
+    pub fn act_dim(&self) -> usize {
+        self.act_dim
+    }
+
+    /// Temperature α.
+    pub fn alpha(&self) -> f32 {
+        self.log_alpha.exp()
+    }
+
+    /// Actor forward on `obs` (batch cache) and reparameterised sample into `s.act`, `s.logp`.
+    fn sample_actions(&mut self, obs: &[f32], n: usize) {
+        let a = self.act_dim;
+        for e in &mut self.s.eps[..n * a] {
+            *e = StandardNormal.sample(&mut self.rng);
+        }
+        let head = self.actor.forward(obs, n, &mut self.actor_cache);
+        for i in 0..n {
+            let h = &head[i * 2 * a..(i + 1) * 2 * a];
+            self.s.logp[i] = sample_row(
+                h,
+                &self.s.eps[i * a..(i + 1) * a],
+                &mut self.s.act[i * a..(i + 1) * a],
+            );
+        }
+    }
+
+    /// ŷ for the batch into `s.y` (eq. 5).
+    fn compute_targets(&mut self, b: &Batch) {
+        let (n, alpha) = (b.n, self.alpha());
+        self.sample_actions(&b.next_obs, n);
+        self.critics.set_inputs(&b.next_obs, &self.s.act, n);
+        self.critics.target_min(n, &mut self.s.min_q);
+        for i in 0..n {
+            let g = self.cfg.gamma;
+            self.s.y[i] = soft_q_target(
+                b.rew[i],
+                b.terminated[i],
+                self.s.min_q[i],
+                self.s.logp[i],
+                g,
+                alpha,
+            );
+        }
+    }
+
+    /// Actor step (eq. 9–10); returns (actor objective, mean log π).
+    fn actor_step(&mut self, obs: &[f32], n: usize) -> (f32, f32) {
+        let (a, alpha) = (self.act_dim, self.alpha());
+        self.sample_actions(obs, n);
+        self.critics.set_inputs(obs, &self.s.act, n);
+        // ∂L/∂a = −(1/n)·∂min Q/∂a ; ∂L/∂log π = α/n.
+        let mean_q = self
+            .critics
+            .action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
+        let mean_logp = self.s.logp[..n].iter().sum::<f32>() / n as f32;
+        let gp = alpha / n as f32;
+        let (head, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
+        for i in 0..n {
+            let (r, r2) = (i * a..(i + 1) * a, i * 2 * a..(i + 1) * 2 * a);
+            let (eps, act, da) = (
+                &self.s.eps[r.clone()],
+                &self.s.act[r.clone()],
+                &self.s.da[r],
+            );
+            backward_row(&head[r2.clone()], eps, act, da, gp, &mut d_head[r2]);
+        }
+        self.actor.backward(
+            obs,
+            n,
+            &mut self.actor_cache,
+            Some(&mut self.actor_grads),
+            None,
+        );
+        self.actor_opt
+            .step(&mut self.actor.params, &self.actor_grads);
+        (actor_objective(alpha, mean_logp, mean_q), mean_logp)
+    }
+
+    /// Temperature step (eq. 11); returns the loss.
+    fn alpha_step(&mut self, mean_logp: f32) -> f32 {
+        if !self.cfg.autotune {
+            return 0.0;
+        }
+        let (loss, grad) = alpha_loss(self.log_alpha, mean_logp, self.target_entropy);
+        let mut p = [self.log_alpha];
+        self.alpha_opt.step(&mut p, &[grad]);
+        self.log_alpha = p[0];
+        loss
+    }
+
+    /// One gradient step (Algorithm 1, lines 9–18) on `batch`.
+    pub fn update(&mut self, batch: &Batch) -> SacLosses {
+        let threads = std::mem::replace(&mut self.threads, Threads::single());
+        let losses = threads.install(|| self.update_inner(batch));
+        self.threads = threads;
+        losses
+    }
+
+    fn update_inner(&mut self, b: &Batch) -> SacLosses {
+        self.compute_targets(b);
+        self.critics.set_inputs(&b.obs, &b.act, b.n);
+        let critic = self.critics.fit(&self.s.y[..b.n]);
+        let (actor_loss, log_pi) = self.actor_step(&b.obs, b.n);
+        let alpha_loss = self.alpha_step(log_pi);
+        self.critics.update_targets(self.cfg.tau);
+        self.updates += 1;
+        SacLosses {
+            critic,
+            actor_loss,
+            alpha_loss,
+            alpha: self.alpha(),
+            log_pi,
+        }
+    }
+
+    /// Actions for `n` observation rows: sampled (`deterministic = false`) or `tanh μ`.
+    pub fn act(&mut self, obs: &[f32], n: usize, deterministic: bool, out: &mut [f32]) {
+        if self.act_cache.batch() < n {
+            self.act_cache = self.actor.cache(n);
+        }
+        let a = self.act_dim;
+        let head = self.actor.forward(obs, n, &mut self.act_cache);
+        for i in 0..n {
+            let (h, o) = (
+                &head[i * 2 * a..(i + 1) * 2 * a],
+                &mut out[i * a..(i + 1) * a],
+            );
+            if deterministic {
+                mean_action_row(h, o);
+            } else {
+                let eps = &mut self.s.act_noise;
+                eps.iter_mut()
+                    .for_each(|e| *e = StandardNormal.sample(&mut self.rng));
+                sample_row(h, eps, o);
+            }
+        }
+    }
+}
+
+impl OffPolicyAgent for Sac {
+    type Losses = SacLosses;
+
+    fn act_explore(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        self.act(obs, n, false, out);
+    }
+
+    fn update(&mut self, batch: &Batch) -> SacLosses {
+        Sac::update(self, batch)
+    }
+
+    fn rng(&mut self) -> &mut ChaCha8Rng {
+        &mut self.rng
+    }
+}
+
+impl Policy for Sac {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        self.act(obs, n, true, out);
+    }
+}

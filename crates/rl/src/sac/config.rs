@@ -1,0 +1,51 @@
+//! SAC hyperparameters.
+
+use crate::nets::{paper_critic_hidden, ActorArch};
+use crate::offpolicy::ReplayConfig;
+use serde::{Deserialize, Serialize};
+
+/// SAC configuration. Defaults follow Haarnoja et al. 2018 ("Soft Actor-Critic Algorithms and
+/// Applications", Table 1: lr 3·10⁻⁴, batch 256, buffer 10⁶, γ 0.99, τ 0.005, target entropy
+/// −|A|) with the learning-starts of CleanRL/SB3 MuJoCo runs (10⁴ steps) and the paper's
+/// networks (Fig. 7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SacConfig {
+    /// Replay and update schedule.
+    pub replay: ReplayConfig,
+    /// Adam learning rate λ of actor, critics and temperature (default 3e-4).
+    pub lr: f32,
+    /// Discount γ (default 0.99).
+    pub gamma: f32,
+    /// Polyak coefficient τ of the target critics (default 0.005).
+    pub tau: f32,
+    /// Tune α automatically (eq. 11; default true).
+    pub autotune: bool,
+    /// Initial (or fixed, if `autotune` is false) temperature α (default 1.0, as SB3/CleanRL).
+    pub init_alpha: f32,
+    /// Target entropy H₀ [nats]; `None` → −|A| (default).
+    pub target_entropy: Option<f32>,
+    /// Actor architecture (default plain `[256, 256]`; the paper's split needs the env layout).
+    pub actor: ActorArch,
+    /// Critic hidden widths (default `[64, 256, 256]`, paper Fig. 7).
+    pub critic_hidden: Vec<usize>,
+    /// Seed of network init, exploration noise and minibatch sampling.
+    pub seed: u64,
+}
+
+impl Default for SacConfig {
+    fn default() -> Self {
+        Self {
+            replay: ReplayConfig::default(),
+            lr: 3e-4,
+            gamma: 0.99,
+            tau: 0.005,
+            autotune: true,
+            init_alpha: 1.0,
+            target_entropy: None,
+            actor: ActorArch::default(),
+            critic_hidden: paper_critic_hidden(),
+            seed: 1,
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! Soft Actor-Critic (paper §3, Algorithm 1).
+
+mod agent;
+mod config;
+pub mod update;
+
+pub use agent::{Sac, SacLosses};
+pub use config::SacConfig;
