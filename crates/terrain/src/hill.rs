@@ -1,0 +1,177 @@
+//! An impassable hill: a flat-topped cone (frustum) with a constant, controllable flank slope.
+//!
+//! Profile above the datum at distance d from the centre: H for d ≤ r_top; H − (d − r_top)·tan θ on the flank;
+//! 0 beyond the base radius r_base = r_top + H / tan θ. Defaults are impassable for the JetHexa: flanks of
+//! 35–45° (≥ 30°) and 0.18–0.25 m high (≥ 0.15 m, above its ~0.09–0.13 m standing body height).
+
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_range, Result};
+use crate::grid::GridParams;
+use crate::heightmap::Heightmap;
+use crate::obstacle::{obstacle_on_base, PlacementCheck};
+use crate::perlin::NoiseParams;
+use crate::range::SeedRange;
+use crate::seeds::{stream_rng, OBSTACLE_STREAM};
+
+/// Shape and placement ranges of the hill; each range is drawn from the seed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HillShape {
+    /// Height of the flat top above the surrounding ground [m]; default [0.18, 0.25]. Bounds [0.01, 1].
+    pub height_m: SeedRange,
+    /// Flank slope [deg]; default [35, 45]. Bounds [5, 80].
+    pub flank_slope_deg: SeedRange,
+    /// Radius of the flat top [m]; default [0.10, 0.25]. Bounds [0, 2].
+    pub top_radius_m: SeedRange,
+    /// World x of the centre [m]; default [1.0, 1.5]: ahead of the spawn, met after 1.5–3 s at 0.4 m/s.
+    pub centre_x_m: SeedRange,
+    /// World y of the centre [m]; default [−0.3, 0.3]: across or beside the walking line.
+    pub centre_y_m: SeedRange,
+    /// Width of the ring outside the base over which the perlin base fades in [m]; default 0.15. Range [0, 1].
+    pub base_blend_m: f64,
+    /// The base must stay at least this far from the origin [m]; default 0.35 (half the body plus a stride).
+    /// Range [0, 2].
+    pub spawn_clear_m: f64,
+}
+
+impl Default for HillShape {
+    fn default() -> Self {
+        Self {
+            height_m: SeedRange::new(0.18, 0.25),
+            flank_slope_deg: SeedRange::new(35.0, 45.0),
+            top_radius_m: SeedRange::new(0.10, 0.25),
+            centre_x_m: SeedRange::new(1.0, 1.5),
+            centre_y_m: SeedRange::new(-0.3, 0.3),
+            base_blend_m: 0.15,
+            spawn_clear_m: 0.35,
+        }
+    }
+}
+
+/// Parameters of the `hill` terrain.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HillParams {
+    /// Map extent and resolution.
+    pub grid: GridParams,
+    /// Perlin ground around the hill; default as [`NoiseParams`] but 0.02 m amplitude; `base.amplitude_m = 0`
+    /// gives flat ground.
+    pub base: NoiseParams,
+    /// The hill.
+    pub hill: HillShape,
+}
+
+impl Default for HillParams {
+    fn default() -> Self {
+        Self {
+            grid: GridParams::default(),
+            base: NoiseParams { amplitude_m: 0.02, ..NoiseParams::default() },
+            hill: HillShape::default(),
+        }
+    }
+}
+
+impl HillParams {
+    /// Checks every field, naming it by its dotted key.
+    pub fn validate(&self) -> Result<()> {
+        self.grid.validate("grid")?;
+        self.base.validate("base")?;
+        let h = &self.hill;
+        h.height_m.validate("hill.height_m", 0.01, 1.0)?;
+        h.flank_slope_deg.validate("hill.flank_slope_deg", 5.0, 80.0)?;
+        h.top_radius_m.validate("hill.top_radius_m", 0.0, 2.0)?;
+        check_range("hill.base_blend_m", h.base_blend_m, 0.0, 1.0)?;
+        check_range("hill.spawn_clear_m", h.spawn_clear_m, 0.0, 2.0)?;
+        let max_radius = h.top_radius_m.max + h.height_m.max / h.flank_slope_deg.min.to_radians().tan();
+        PlacementCheck {
+            prefix: "hill",
+            centre_x: h.centre_x_m,
+            centre_y: h.centre_y_m,
+            max_radius,
+            blend: h.base_blend_m,
+            spawn_clear: h.spawn_clear_m,
+        }
+        .validate(&self.grid)
+    }
+}
+
+/// Ground truth of a generated hill, in world coordinates, heights relative to the surrounding ground (z = 0).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Hill {
+    /// World (x, y) of the centre [m].
+    pub centre_m: [f64; 2],
+    /// Height of the flat top [m].
+    pub height_m: f64,
+    /// Flank slope [deg].
+    pub flank_slope_deg: f64,
+    /// Radius of the flat top [m].
+    pub top_radius_m: f64,
+    /// Radius of the footprint, where the flank meets the ground [m].
+    pub base_radius_m: f64,
+}
+
+impl Hill {
+    /// Draws a hill from the shape's ranges (order: centre x, centre y, height, slope, top radius).
+    pub fn draw(shape: &HillShape, rng: &mut impl Rng) -> Self {
+        let centre_m = [shape.centre_x_m.sample(rng), shape.centre_y_m.sample(rng)];
+        let height_m = shape.height_m.sample(rng);
+        let flank_slope_deg = shape.flank_slope_deg.sample(rng);
+        let top_radius_m = shape.top_radius_m.sample(rng);
+        let base_radius_m = top_radius_m + height_m / flank_slope_deg.to_radians().tan();
+        Self { centre_m, height_m, flank_slope_deg, top_radius_m, base_radius_m }
+    }
+
+    /// Distance from `(x, y)` to the centre [m].
+    pub fn distance(&self, x: f64, y: f64) -> f64 {
+        (x - self.centre_m[0]).hypot(y - self.centre_m[1])
+    }
+
+    /// The hill's own height above the ground at `(x, y)` [m] (0 outside the footprint).
+    pub fn profile(&self, x: f64, y: f64) -> f64 {
+        let d = self.distance(x, y);
+        if d <= self.top_radius_m {
+            self.height_m
+        } else if d < self.base_radius_m {
+            self.height_m - (d - self.top_radius_m) * self.flank_slope_deg.to_radians().tan()
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether `(x, y)` lies on the footprint (strictly inside the base radius).
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        self.distance(x, y) < self.base_radius_m
+    }
+
+    /// Radius within which the hill stands at least `z` above the ground [m] (the base radius for z ≤ 0, none —
+    /// a negative value — above the top).
+    pub fn radius_at_height(&self, z: f64) -> f64 {
+        if z > self.height_m {
+            return -1.0;
+        }
+        self.top_radius_m + (self.height_m - z.max(0.0)) / self.flank_slope_deg.to_radians().tan()
+    }
+
+    /// Whether `(x, y)` is over the part of the hill at least `z_threshold` above the ground: "climbed the hill".
+    pub fn on_hill(&self, x: f64, y: f64, z_threshold: f64) -> bool {
+        self.distance(x, y) <= self.radius_at_height(z_threshold)
+    }
+}
+
+/// The `hill` terrain and its ground truth.
+pub fn generate_hill(params: &HillParams, seed: u64) -> Result<(Heightmap, Hill)> {
+    params.validate()?;
+    let hill = Hill::draw(&params.hill, &mut stream_rng(seed, OBSTACLE_STREAM));
+    let map = obstacle_on_base(
+        &params.grid,
+        &params.base,
+        seed,
+        hill.centre_m,
+        hill.base_radius_m,
+        params.hill.base_blend_m,
+        |x, y| hill.profile(x, y),
+    )?;
+    Ok((map, hill))
+}

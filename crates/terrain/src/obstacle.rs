@@ -1,0 +1,90 @@
+//! What a hill and a pit share: a radially symmetric profile at a seeded position, on an optional perlin base
+//! that fades to zero towards the obstacle so that its footprint is exactly the profile.
+//!
+//! h(x, y) = base(x, y) · s((d − R)/b) + profile(x, y), with d the distance to the obstacle centre, R the footprint
+//! radius (hill base / pit rim), b = `base_blend_m` and s the smoothstep. The slope limit of the base is enforced
+//! on every cell that lies wholly outside the footprint, blend ring included.
+
+use crate::error::{Result, TerrainError};
+use crate::grid::GridParams;
+use crate::heightmap::Heightmap;
+use crate::perlin::{noise_map, NoiseParams};
+use crate::range::SeedRange;
+use crate::seeds::radial_fade;
+
+/// Where an obstacle may be put, with the worst-case footprint radius it can have.
+pub(crate) struct PlacementCheck<'a> {
+    /// Dotted key of the obstacle table (`hill` or `pit`).
+    pub prefix: &'a str,
+    /// Range of the centre's x [m].
+    pub centre_x: SeedRange,
+    /// Range of the centre's y [m].
+    pub centre_y: SeedRange,
+    /// Largest footprint radius the size ranges allow [m].
+    pub max_radius: f64,
+    /// Width of the base's fade ring [m].
+    pub blend: f64,
+    /// Distance the footprint must keep from the origin [m].
+    pub spawn_clear: f64,
+}
+
+impl PlacementCheck<'_> {
+    /// Every admissible footprint (with its fade ring) lies on the map, and none comes nearer the spawn at the
+    /// origin than `spawn_clear`.
+    pub fn validate(&self, grid: &GridParams) -> Result<()> {
+        let key = |f: &str| format!("{}.{f}", self.prefix);
+        self.centre_x.validate(&key("centre_x_m"), -50.0, 50.0)?;
+        self.centre_y.validate(&key("centre_y_m"), -25.0, 25.0)?;
+        let reach = self.max_radius + self.blend + grid.cell_m;
+        for (x, y) in [
+            (self.centre_x.min, self.centre_y.min),
+            (self.centre_x.min, self.centre_y.max),
+            (self.centre_x.max, self.centre_y.min),
+            (self.centre_x.max, self.centre_y.max),
+        ] {
+            if !grid.inside(x, y, reach) {
+                let reason = format!(
+                    "a footprint of radius {:.3} m (+{:.3} m blend) centred at ({x}, {y}) leaves the map",
+                    self.max_radius, self.blend
+                );
+                return Err(TerrainError::param(&key("centre_x_m"), self.centre_x, reason));
+            }
+        }
+        let nearest = self.centre_x.min_abs().hypot(self.centre_y.min_abs()) - self.max_radius;
+        if nearest < self.spawn_clear {
+            let reason = format!(
+                "the footprint (radius up to {:.3} m) can come within {nearest:.3} m of the spawn at the origin; \
+                 keep it ≥ {} m ({}.spawn_clear_m)",
+                self.max_radius, self.spawn_clear, self.prefix
+            );
+            return Err(TerrainError::param(&key("centre_x_m"), self.centre_x, reason));
+        }
+        Ok(())
+    }
+}
+
+/// The base noise faded out inside `radius + blend` of `centre`, plus `profile`.
+pub(crate) fn obstacle_on_base(
+    grid: &GridParams,
+    base: &NoiseParams,
+    seed: u64,
+    centre: [f64; 2],
+    radius: f64,
+    blend: f64,
+    profile: impl Fn(f64, f64) -> f64,
+) -> Result<Heightmap> {
+    let dist = |x: f64, y: f64| (x - centre[0]).hypot(y - centre[1]);
+    let fade = |x: f64, y: f64| radial_fade(dist(x, y), radius, blend);
+    let walkable = |x: f64, y: f64| dist(x, y) > radius;
+    let mut map = noise_map(grid, base, seed, fade, walkable)?;
+    let cols = map.cols();
+    let xs: Vec<f64> = (0..cols).map(|c| map.x_of_col(c)).collect();
+    for r in 0..map.rows() {
+        let y = map.y_of_row(r);
+        let row = &mut map.heights_mut()[r * cols..(r + 1) * cols];
+        for (h, &x) in row.iter_mut().zip(&xs) {
+            *h += profile(x, y);
+        }
+    }
+    Ok(map)
+}

@@ -1,0 +1,190 @@
+//! The terrain kinds, their parameters as one tagged enum, and a generated [`Terrain`] with its ground truth.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, TerrainError};
+use crate::grid::GridParams;
+use crate::heightmap::Heightmap;
+use crate::hill::{generate_hill, Hill, HillParams};
+use crate::perlin::{generate_perlin, PerlinParams};
+use crate::pit::{generate_pit, Pit, PitParams};
+
+/// The four terrain kinds (`flat | perlin | hill | pit` on the command line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TerrainKind {
+    /// Level ground at z = 0.
+    Flat,
+    /// Fractal Perlin noise, walkable.
+    Perlin,
+    /// An impassable hill, optionally on perlin ground.
+    Hill,
+    /// A pit too deep to step out of, optionally on perlin ground.
+    Pit,
+}
+
+impl TerrainKind {
+    /// Every kind, in CLI order.
+    pub const ALL: [TerrainKind; 4] = [TerrainKind::Flat, TerrainKind::Perlin, TerrainKind::Hill, TerrainKind::Pit];
+
+    /// The lowercase name (`"perlin"`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            TerrainKind::Flat => "flat",
+            TerrainKind::Perlin => "perlin",
+            TerrainKind::Hill => "hill",
+            TerrainKind::Pit => "pit",
+        }
+    }
+}
+
+impl std::fmt::Display for TerrainKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for TerrainKind {
+    type Err = TerrainError;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| TerrainError::param("kind", s, "must be one of flat, perlin, hill, pit"))
+    }
+}
+
+/// Parameters of the `flat` terrain.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FlatParams {
+    /// Map extent and resolution.
+    pub grid: GridParams,
+}
+
+/// A terrain kind with its parameters; in TOML, a table with `kind = "pit"` and that kind's tables.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum TerrainSpec {
+    /// Level ground.
+    Flat(FlatParams),
+    /// Perlin noise.
+    Perlin(PerlinParams),
+    /// A hill.
+    Hill(HillParams),
+    /// A pit.
+    Pit(PitParams),
+}
+
+/// The obstacle of a generated terrain, for an evaluator.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum Obstacle {
+    /// A hill.
+    Hill(Hill),
+    /// A pit.
+    Pit(Pit),
+}
+
+/// A generated terrain: the height map plus the ground truth an evaluator needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Terrain {
+    /// Which generator made it.
+    pub kind: TerrainKind,
+    /// The seed it was made from.
+    pub seed: u64,
+    /// The heights.
+    pub heightmap: Heightmap,
+    /// The hill or pit, if any (its profile is exact: the base noise is faded out over its footprint).
+    pub obstacle: Option<Obstacle>,
+}
+
+impl TerrainSpec {
+    /// The default parameters of `kind`.
+    pub fn default_for(kind: TerrainKind) -> Self {
+        match kind {
+            TerrainKind::Flat => TerrainSpec::Flat(FlatParams::default()),
+            TerrainKind::Perlin => TerrainSpec::Perlin(PerlinParams::default()),
+            TerrainKind::Hill => TerrainSpec::Hill(HillParams::default()),
+            TerrainKind::Pit => TerrainSpec::Pit(PitParams::default()),
+        }
+    }
+
+    /// The kind.
+    pub fn kind(&self) -> TerrainKind {
+        match self {
+            TerrainSpec::Flat(_) => TerrainKind::Flat,
+            TerrainSpec::Perlin(_) => TerrainKind::Perlin,
+            TerrainSpec::Hill(_) => TerrainKind::Hill,
+            TerrainSpec::Pit(_) => TerrainKind::Pit,
+        }
+    }
+
+    /// Checks every parameter; the error names it by its dotted key (e.g. `pit.depth_m`).
+    pub fn validate(&self) -> Result<()> {
+        match self {
+            TerrainSpec::Flat(p) => p.grid.validate("grid"),
+            TerrainSpec::Perlin(p) => p.validate(),
+            TerrainSpec::Hill(p) => p.validate(),
+            TerrainSpec::Pit(p) => p.validate(),
+        }
+    }
+
+    /// Generates the terrain: a pure function of the parameters and `seed`.
+    pub fn generate(&self, seed: u64) -> Result<Terrain> {
+        let (heightmap, obstacle) = match self {
+            TerrainSpec::Flat(p) => {
+                p.grid.validate("grid")?;
+                (p.grid.build(|_, _| 0.0)?, None)
+            }
+            TerrainSpec::Perlin(p) => (generate_perlin(p, seed)?, None),
+            TerrainSpec::Hill(p) => {
+                let (map, hill) = generate_hill(p, seed)?;
+                (map, Some(Obstacle::Hill(hill)))
+            }
+            TerrainSpec::Pit(p) => {
+                let (map, pit) = generate_pit(p, seed)?;
+                (map, Some(Obstacle::Pit(pit)))
+            }
+        };
+        Ok(Terrain { kind: self.kind(), seed, heightmap, obstacle })
+    }
+}
+
+impl Terrain {
+    /// The pit, if this terrain has one.
+    pub fn pit(&self) -> Option<&Pit> {
+        match &self.obstacle {
+            Some(Obstacle::Pit(p)) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The hill, if this terrain has one.
+    pub fn hill(&self) -> Option<&Hill> {
+        match &self.obstacle {
+            Some(Obstacle::Hill(h)) => Some(h),
+            _ => None,
+        }
+    }
+
+    /// Whether `(x, y)` is inside the pit's rim (false without a pit).
+    pub fn inside_pit(&self, x: f64, y: f64) -> bool {
+        self.pit().is_some_and(|p| p.contains(x, y))
+    }
+
+    /// Whether `(x, y)` is over the part of the hill at least `z_threshold` [m] above the surrounding ground
+    /// (false without a hill); `z_threshold = 0` is the whole footprint.
+    pub fn on_hill(&self, x: f64, y: f64, z_threshold: f64) -> bool {
+        self.hill().is_some_and(|h| h.on_hill(x, y, z_threshold))
+    }
+
+    /// Whether `(x, y)` is on the obstacle's footprint (hill base or pit rim disc).
+    pub fn in_obstacle(&self, x: f64, y: f64) -> bool {
+        match &self.obstacle {
+            Some(Obstacle::Hill(h)) => h.contains(x, y),
+            Some(Obstacle::Pit(p)) => p.contains(x, y),
+            None => false,
+        }
+    }
+}
