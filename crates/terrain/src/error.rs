@@ -64,11 +64,7 @@ pub type Result<T> = std::result::Result<T, TerrainError>;
 impl TerrainError {
     /// A [`TerrainError::Param`] for `field` holding `value`.
     pub(crate) fn param(field: &str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
-        TerrainError::Param {
-            field: field.to_string(),
-            value: value.to_string(),
-            reason: reason.into(),
-        }
+        TerrainError::Param { field: field.to_string(), value: value.to_string(), reason: reason.into() }
     }
 }
 

@@ -81,7 +81,7 @@ pub fn read_heightmap_with(png: &Path, sidecar: &Sidecar) -> Result<Heightmap> {
 }
 
 /// Writes every `(path, bytes)` to a temporary beside it, then renames them all into place; on error removes
-/// the temporaries.
+/// the temporaries, and if a rename fails, the files of this set already renamed.
 fn write_all_atomic(files: &[(&PathBuf, &[u8])]) -> Result<()> {
     let mut temps: Vec<PathBuf> = Vec::new();
     let result = (|| {
@@ -90,12 +90,14 @@ fn write_all_atomic(files: &[(&PathBuf, &[u8])]) -> Result<()> {
             temps.push(temp.clone());
             write_synced(&temp, bytes)?;
         }
-        for ((path, _), temp) in files.iter().zip(&temps) {
-            std::fs::rename(temp, path).map_err(|source| TerrainError::Io {
-                action: "rename into place",
-                path: (*path).clone(),
-                source,
-            })?;
+        for (i, ((path, _), temp)) in files.iter().zip(&temps).enumerate() {
+            if let Err(source) = std::fs::rename(temp, path) {
+                // Do not leave a half-updated set: drop the files already moved into place.
+                for (done, _) in &files[..i] {
+                    let _ = std::fs::remove_file(done);
+                }
+                return Err(TerrainError::Io { action: "rename into place", path: (*path).clone(), source });
+            }
         }
         Ok(())
     })();

@@ -38,7 +38,11 @@ impl GridParams {
         check_range(&key("half_width_m"), self.half_width_m, 0.1, 25.0)?;
         check_range(&key("cell_m"), self.cell_m, 0.002, 0.02)?;
         if self.x_max_m - self.x_min_m < 0.2 {
-            return Err(TerrainError::param(&key("x_max_m"), self.x_max_m, "must exceed x_min_m by at least 0.2 m"));
+            return Err(TerrainError::param(
+                &key("x_max_m"),
+                self.x_max_m,
+                "must exceed x_min_m by at least 0.2 m",
+            ));
         }
         let (rows, cols) = self.dims();
         check_dims(rows, cols).map_err(|e| TerrainError::param(&key("cell_m"), self.cell_m, e.to_string()))
@@ -62,9 +66,7 @@ impl GridParams {
 
     /// Whether `(x, y)` lies at least `margin` inside the map.
     pub fn inside(&self, x: f64, y: f64, margin: f64) -> bool {
-        x >= self.x_min_m + margin
-            && x <= self.x_max_m - margin
-            && y.abs() <= self.half_width_m - margin
+        x >= self.x_min_m + margin && x <= self.x_max_m - margin && y.abs() <= self.half_width_m - margin
     }
 
     /// A map on this grid with heights `f(x, y)`.

@@ -53,7 +53,12 @@ impl Heightmap {
     /// The hfield form for a fixed vertical range `[z_min, z_min + elevation_z]` [m], so that one compiled model
     /// can take many terrains by rewriting `hfield_data` in place (with the geom at `z_min`). Fails, naming the
     /// offending bound, if a height lies outside the range or a size is not positive.
-    pub fn to_mujoco_hfield_in_range(&self, z_min: f64, elevation_z: f64, base_z: f64) -> Result<MujocoHfield> {
+    pub fn to_mujoco_hfield_in_range(
+        &self,
+        z_min: f64,
+        elevation_z: f64,
+        base_z: f64,
+    ) -> Result<MujocoHfield> {
         crate::error::check_range("elevation_z", elevation_z, MIN_ELEVATION, 1e3)?;
         crate::error::check_range("base_z", base_z, 1e-6, 1e3)?;
         crate::error::check_range("z_min", z_min, -1e3, 1e3)?;

@@ -44,7 +44,9 @@ mod spec;
 mod stats;
 
 pub use error::{Result, TerrainError};
-pub use files::{read_heightmap, read_heightmap_with, write_heightmap_files, write_terrain_files, TerrainFiles};
+pub use files::{
+    read_heightmap, read_heightmap_with, write_heightmap_files, write_terrain_files, TerrainFiles,
+};
 pub use grid::GridParams;
 pub use heightmap::{HeightRange, Heightmap, MAX_SIDE, MAX_VERTICES};
 pub use hfield::{MujocoHfield, DEFAULT_BASE_Z, MIN_ELEVATION};
@@ -52,7 +54,9 @@ pub use hill::{generate_hill, Hill, HillParams, HillShape};
 pub use overrides::{apply_overrides, spec_with_overrides};
 pub use perlin::{generate_perlin, NoiseParams, PerlinParams};
 pub use pit::{generate_pit, Pit, PitParams, PitShape};
-pub use png_io::{decode_grey_png, encode_png16, heightmap_from_grey, read_grey_png, GreyImage, MAX_PNG_BYTES};
+pub use png_io::{
+    decode_grey_png, encode_png16, heightmap_from_grey, read_grey_png, GreyImage, MAX_PNG_BYTES,
+};
 pub use preview::{encode_preview_png, shaded_relief, RgbImage, PREVIEW_MAX_SIDE};
 pub use range::SeedRange;
 pub use sidecar::{Sidecar, CONVENTION};

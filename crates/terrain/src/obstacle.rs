@@ -47,7 +47,13 @@ impl PlacementCheck<'_> {
                     "a footprint of radius {:.3} m (+{:.3} m blend) centred at ({x}, {y}) leaves the map",
                     self.max_radius, self.blend
                 );
-                return Err(TerrainError::param(&key("centre_x_m"), self.centre_x, reason));
+                let x_fits = x >= grid.x_min_m + reach && x <= grid.x_max_m - reach;
+                let (field, range) = if x_fits {
+                    ("centre_y_m", self.centre_y)
+                } else {
+                    ("centre_x_m", self.centre_x)
+                };
+                return Err(TerrainError::param(&key(field), range, reason));
             }
         }
         let nearest = self.centre_x.min_abs().hypot(self.centre_y.min_abs()) - self.max_radius;

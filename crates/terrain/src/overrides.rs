@@ -74,7 +74,12 @@ fn set_path(table: &mut Table, key: &str, value: Value) -> Result<()> {
         let valid = valid_keys(t);
         t = match t.get_mut(*part) {
             Some(Value::Table(sub)) => sub,
-            Some(_) => return Err(override_error(key, format!("`{}` is a value, not a table", parts[..=i].join(".")))),
+            Some(_) => {
+                return Err(override_error(
+                    key,
+                    format!("`{}` is a value, not a table", parts[..=i].join(".")),
+                ))
+            }
             None => return Err(unknown_key(key, &here, valid)),
         };
     }
@@ -104,7 +109,8 @@ mod tests {
 
     #[test]
     fn overrides_change_only_their_field() {
-        let spec = spec_with_overrides(TerrainKind::Pit, &["pit.depth_m=0.3", "base.amplitude_m = 0"]).expect("ok");
+        let spec =
+            spec_with_overrides(TerrainKind::Pit, &["pit.depth_m=0.3", "base.amplitude_m = 0"]).expect("ok");
         let TerrainSpec::Pit(p) = spec else { panic!("kind changed") };
         assert_eq!(p.pit.depth_m, crate::SeedRange::fixed(0.3));
         assert_eq!(p.base.amplitude_m, 0.0);
@@ -117,7 +123,10 @@ mod tests {
     #[test]
     fn unknown_keys_bad_types_and_ranges_name_the_key() {
         let e = spec_with_overrides(TerrainKind::Perlin, &["noise.amplitud_m=0.1"]).expect_err("typo");
-        assert!(e.to_string().contains("`noise.amplitud_m`") && e.to_string().contains("noise.amplitude_m"), "{e}");
+        assert!(
+            e.to_string().contains("`noise.amplitud_m`") && e.to_string().contains("noise.amplitude_m"),
+            "{e}"
+        );
         let e = spec_with_overrides(TerrainKind::Perlin, &["pit.depth_m=0.1"]).expect_err("wrong kind");
         assert!(e.to_string().contains("`pit.depth_m`"), "{e}");
         let e = spec_with_overrides(TerrainKind::Perlin, &["noise.octaves=many"]).expect_err("type");

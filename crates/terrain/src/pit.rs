@@ -159,7 +159,10 @@ impl Pit {
         (0..n)
             .map(|i| {
                 let a = std::f64::consts::TAU * i as f64 / n as f64;
-                [self.centre_m[0] + self.rim_radius_m * a.cos(), self.centre_m[1] + self.rim_radius_m * a.sin()]
+                [
+                    self.centre_m[0] + self.rim_radius_m * a.cos(),
+                    self.centre_m[1] + self.rim_radius_m * a.sin(),
+                ]
             })
             .collect()
     }

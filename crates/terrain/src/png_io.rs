@@ -111,7 +111,8 @@ fn check_header_size(bytes: &[u8]) -> std::result::Result<(), String> {
 
 /// Reads a grayscale PNG file.
 pub fn read_grey_png(path: &Path) -> Result<GreyImage> {
-    let io_err = |source| TerrainError::Io { action: "read height-map PNG", path: path.to_path_buf(), source };
+    let io_err =
+        |source| TerrainError::Io { action: "read height-map PNG", path: path.to_path_buf(), source };
     let len = std::fs::metadata(path).map_err(io_err)?.len();
     if len > MAX_PNG_BYTES {
         return Err(TerrainError::Png {

@@ -55,7 +55,8 @@ pub fn shaded_relief(terrain: &Terrain) -> RgbImage {
 /// The preview as PNG bytes.
 pub fn encode_preview_png(terrain: &Terrain) -> Result<Vec<u8>> {
     let image = shaded_relief(terrain);
-    let encode_error = |e: png::EncodingError| TerrainError::Heightmap(format!("preview encoding failed: {e}"));
+    let encode_error =
+        |e: png::EncodingError| TerrainError::Heightmap(format!("preview encoding failed: {e}"));
     let mut out = Vec::new();
     let mut encoder = png::Encoder::new(&mut out, image.width as u32, image.height as u32);
     encoder.set_color(png::ColorType::Rgb);

@@ -69,7 +69,11 @@ impl Sidecar {
         }
         for (i, v) in self.pos.iter().enumerate() {
             if !v.is_finite() || v.abs() > 1e6 {
-                return Err(sidecar_error(path, &format!("pos[{i}]"), format!("{v} is not a finite position")));
+                return Err(sidecar_error(
+                    path,
+                    &format!("pos[{i}]"),
+                    format!("{v} is not a finite position"),
+                ));
             }
         }
         for (field, n) in [("rows", self.rows), ("cols", self.cols)] {
@@ -82,7 +86,8 @@ impl Sidecar {
 
     /// Parses and validates sidecar JSON; `path` is used in errors.
     pub fn from_json(text: &str, path: &Path) -> Result<Self> {
-        let sidecar: Sidecar = serde_json::from_str(text).map_err(|e| sidecar_error(path, "-", e.to_string()))?;
+        let sidecar: Sidecar =
+            serde_json::from_str(text).map_err(|e| sidecar_error(path, "-", e.to_string()))?;
         sidecar.validate(path)?;
         Ok(sidecar)
     }
@@ -122,9 +127,11 @@ mod tests {
         assert!(e.to_string().contains("elevation_z"), "{e}");
         let e = Sidecar::from_json(r#"{"pos": [0, 0, 0]}"#, p).expect_err("missing");
         assert!(e.to_string().contains("size"), "{e}");
-        let e = Sidecar::from_json(r#"{"size": [1, 2, 1, 1], "pos": [0, 0, 0], "scale": 2}"#, p).expect_err("unk");
+        let e = Sidecar::from_json(r#"{"size": [1, 2, 1, 1], "pos": [0, 0, 0], "scale": 2}"#, p)
+            .expect_err("unk");
         assert!(e.to_string().contains("scale"), "{e}");
-        let ok = Sidecar::from_json(r#"{"size": [1.84, 1.2, 0.6, 0.1], "pos": [0, 0, -0.3]}"#, p).expect("ok");
+        let ok =
+            Sidecar::from_json(r#"{"size": [1.84, 1.2, 0.6, 0.1], "pos": [0, 0, -0.3]}"#, p).expect("ok");
         assert_eq!(ok.rows, None);
     }
 }

@@ -25,7 +25,8 @@ pub enum TerrainKind {
 
 impl TerrainKind {
     /// Every kind, in CLI order.
-    pub const ALL: [TerrainKind; 4] = [TerrainKind::Flat, TerrainKind::Perlin, TerrainKind::Hill, TerrainKind::Pit];
+    pub const ALL: [TerrainKind; 4] =
+        [TerrainKind::Flat, TerrainKind::Perlin, TerrainKind::Hill, TerrainKind::Pit];
 
     /// The lowercase name (`"perlin"`, ...).
     pub fn name(self) -> &'static str {
