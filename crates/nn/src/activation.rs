@@ -21,14 +21,8 @@ pub fn bias_act_forward(y: &mut [f32], bias: &[f32], act: Activation) {
     for row in y.chunks_exact_mut(out) {
         match act {
             Activation::Identity => row.iter_mut().zip(bias).for_each(|(v, b)| *v += b),
-            Activation::Relu => row
-                .iter_mut()
-                .zip(bias)
-                .for_each(|(v, b)| *v = (*v + b).max(0.0)),
-            Activation::Tanh => row
-                .iter_mut()
-                .zip(bias)
-                .for_each(|(v, b)| *v = (*v + b).tanh()),
+            Activation::Relu => row.iter_mut().zip(bias).for_each(|(v, b)| *v = (*v + b).max(0.0)),
+            Activation::Tanh => row.iter_mut().zip(bias).for_each(|(v, b)| *v = (*v + b).tanh()),
         }
     }
 }

@@ -15,7 +15,71 @@
 //! every product runs on the calling thread. `matrixmultiply`'s own threading is switched off by
 //! [`Threads::new`] (it reads `MATMUL_NUM_THREADS` once) so that the two never stack.
 
-use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, Once};
+
+/// Which product a recorded call was.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GemmKind {
+    /// [`gemm_nt`].
+    Nt,
+    /// [`gemm_nn`].
+    Nn,
+    /// [`gemm_tn`].
+    Tn,
+}
+
+/// One recorded product `C[m,n] (+)= op(A)·op(B)` with inner dimension `k`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GemmShape {
+    /// Product kind.
+    pub kind: GemmKind,
+    /// Rows of C.
+    pub m: usize,
+    /// Columns of C.
+    pub n: usize,
+    /// Inner dimension.
+    pub k: usize,
+}
+
+impl GemmShape {
+    /// Floating point operations `2mnk`.
+    pub fn flop(&self) -> f64 {
+        2.0 * (self.m * self.n * self.k) as f64
+    }
+
+    /// Runs this product on the given buffers (sized by the caller).
+    pub fn run(&self, a: &[f32], b: &[f32], c: &mut [f32]) {
+        match self.kind {
+            GemmKind::Nt => gemm_nt(self.m, self.n, self.k, a, b, 0.0, c),
+            GemmKind::Nn => gemm_nn(self.m, self.n, self.k, a, b, 0.0, c),
+            GemmKind::Tn => gemm_tn(self.m, self.n, self.k, a, b, 0.0, c),
+        }
+    }
+}
+
+static RECORDING: AtomicBool = AtomicBool::new(false);
+static RECORDED: Mutex<Vec<GemmShape>> = Mutex::new(Vec::new());
+
+fn record(kind: GemmKind, m: usize, n: usize, k: usize) {
+    if RECORDING.load(Ordering::Relaxed) {
+        if let Ok(mut v) = RECORDED.lock() {
+            v.push(GemmShape { kind, m, n, k });
+        }
+    }
+}
+
+/// Runs `f` and returns the products it executed (all threads; for benchmarks, not reentrant).
+pub fn record_shapes<R>(f: impl FnOnce() -> R) -> (R, Vec<GemmShape>) {
+    if let Ok(mut v) = RECORDED.lock() {
+        v.clear();
+    }
+    RECORDING.store(true, Ordering::SeqCst);
+    let r = f();
+    RECORDING.store(false, Ordering::SeqCst);
+    let shapes = RECORDED.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default();
+    (r, shapes)
+}
 
 /// Products below this many floating point operations (2·m·n·k) are never split.
 pub const SPLIT_MIN_FLOP: usize = 1 << 20;
@@ -64,11 +128,7 @@ impl Threads {
     pub fn new(n: usize) -> Result<Self, rayon::ThreadPoolBuildError> {
         disable_matrixmultiply_threading();
         let n = n.max(1);
-        let pool = if n > 1 {
-            Some(rayon::ThreadPoolBuilder::new().num_threads(n).build()?)
-        } else {
-            None
-        };
+        let pool = if n > 1 { Some(rayon::ThreadPoolBuilder::new().num_threads(n).build()?) } else { None };
         Ok(Self { pool, n })
     }
 
@@ -168,72 +228,82 @@ fn split_run(lo: usize, hi: usize, parts: usize, f: &(dyn Fn(usize, usize) + Syn
     if mid - lo > 8 {
         mid -= (mid - lo) % 8;
     }
-    rayon::join(
-        || split_run(lo, mid, left, f),
-        || split_run(mid, hi, parts - left, f),
-    );
+    rayon::join(|| split_run(lo, mid, left, f), || split_run(mid, hi, parts - left, f));
+}
+
+/// Dot product with 16 independent accumulators (vectorises).
+fn dot(x: &[f32], y: &[f32]) -> f32 {
+    let mut acc = [0.0f32; 16];
+    let (xc, yc) = (x.chunks_exact(16), y.chunks_exact(16));
+    let tail: f32 = xc.remainder().iter().zip(yc.remainder()).map(|(a, b)| a * b).sum();
+    for (xs, ys) in xc.zip(yc) {
+        for j in 0..16 {
+            acc[j] += xs[j] * ys[j];
+        }
+    }
+    acc.iter().sum::<f32>() + tail
 }
 
 /// `C[m,n] = A[m,k]·B[n,k]ᵀ + beta·C` (forward of a dense layer with `W` stored `[out,in]`).
 pub fn gemm_nt(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
-    assert!(
-        a.len() >= m * k && b.len() >= n * k && c.len() >= m * n,
-        "gemm_nt shape"
-    );
-    let sa = Strides {
-        rs: k as isize,
-        cs: 1,
-    };
-    let sb = Strides {
-        rs: 1,
-        cs: k as isize,
-    };
-    let sc = Strides {
-        rs: n as isize,
-        cs: 1,
-    };
+    assert!(a.len() >= m * k && b.len() >= n * k && c.len() >= m * n, "gemm_nt shape");
+    record(GemmKind::Nt, m, n, k);
+    if n == 1 {
+        // Matrix-vector (a layer with one output): c[i] = β·c[i] + a[i,:]·b.
+        for (i, ci) in c[..m].iter_mut().enumerate() {
+            *ci = dot(&a[i * k..(i + 1) * k], &b[..k]) + if beta == 0.0 { 0.0 } else { beta * *ci };
+        }
+        return;
+    }
+    let sa = Strides { rs: k as isize, cs: 1 };
+    let sb = Strides { rs: 1, cs: k as isize };
+    let sc = Strides { rs: n as isize, cs: 1 };
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
 }
 
 /// `C[m,n] = A[m,k]·B[k,n] + beta·C`.
 pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
-    assert!(
-        a.len() >= m * k && b.len() >= k * n && c.len() >= m * n,
-        "gemm_nn shape"
-    );
-    let sa = Strides {
-        rs: k as isize,
-        cs: 1,
-    };
-    let sb = Strides {
-        rs: n as isize,
-        cs: 1,
-    };
-    let sc = Strides {
-        rs: n as isize,
-        cs: 1,
-    };
+    assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n, "gemm_nn shape");
+    record(GemmKind::Nn, m, n, k);
+    if k == 1 {
+        // Outer product (backward through a one-output layer): c[i,j] = β·c[i,j] + a[i]·b[j].
+        for (i, row) in c[..m * n].chunks_exact_mut(n).enumerate() {
+            let ai = a[i];
+            if beta == 0.0 {
+                row.iter_mut().zip(&b[..n]).for_each(|(c, &bj)| *c = ai * bj);
+            } else {
+                row.iter_mut().zip(&b[..n]).for_each(|(c, &bj)| *c = beta * *c + ai * bj);
+            }
+        }
+        return;
+    }
+    let sa = Strides { rs: k as isize, cs: 1 };
+    let sb = Strides { rs: n as isize, cs: 1 };
+    let sc = Strides { rs: n as isize, cs: 1 };
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
 }
 
 /// `C[m,n] = A[k,m]ᵀ·B[k,n] + beta·C` (weight gradient `dW = dZᵀ·X`).
 pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
-    assert!(
-        a.len() >= k * m && b.len() >= k * n && c.len() >= m * n,
-        "gemm_tn shape"
-    );
-    let sa = Strides {
-        rs: 1,
-        cs: m as isize,
-    };
-    let sb = Strides {
-        rs: n as isize,
-        cs: 1,
-    };
-    let sc = Strides {
-        rs: n as isize,
-        cs: 1,
-    };
+    assert!(a.len() >= k * m && b.len() >= k * n && c.len() >= m * n, "gemm_tn shape");
+    record(GemmKind::Tn, m, n, k);
+    if m == 1 {
+        // Vector-matrix (weight gradient of a one-output layer): c = β·c + Σ_p a[p]·b[p,:].
+        let c = &mut c[..n];
+        if beta == 0.0 {
+            c.iter_mut().for_each(|v| *v = 0.0);
+        } else {
+            c.iter_mut().for_each(|v| *v *= beta);
+        }
+        for (p, row) in b[..k * n].chunks_exact(n).enumerate() {
+            let ap = a[p];
+            c.iter_mut().zip(row).for_each(|(c, &r)| *c += ap * r);
+        }
+        return;
+    }
+    let sa = Strides { rs: 1, cs: m as isize };
+    let sb = Strides { rs: n as isize, cs: 1 };
+    let sc = Strides { rs: n as isize, cs: 1 };
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
 }
 
@@ -264,14 +334,20 @@ mod tests {
     }
 
     #[test]
+    fn one_wide_fast_paths_match_naive() {
+        for (m, n, k) in [(37, 1, 45), (1, 29, 33), (31, 17, 1)] {
+            check_all(m, n, k);
+        }
+    }
+
+    #[test]
     fn three_products_match_naive_serial_and_split() {
-        let (m, n, k) = (130, 67, 129);
-        let a: Vec<f32> = (0..m * k)
-            .map(|i| ((i * 7) % 13) as f32 / 13.0 - 0.5)
-            .collect();
-        let bt: Vec<f32> = (0..n * k)
-            .map(|i| ((i * 5) % 11) as f32 / 11.0 - 0.5)
-            .collect();
+        check_all(130, 67, 129);
+    }
+
+    fn check_all(m: usize, n: usize, k: usize) {
+        let a: Vec<f32> = (0..m * k).map(|i| ((i * 7) % 13) as f32 / 13.0 - 0.5).collect();
+        let bt: Vec<f32> = (0..n * k).map(|i| ((i * 5) % 11) as f32 / 11.0 - 0.5).collect();
         let want = naive(m, n, k, |i, p| a[i * k + p], |p, j| bt[j * k + p]);
         let threads = Threads::new(2).expect("pool");
         for split in [false, true] {

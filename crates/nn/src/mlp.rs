@@ -46,12 +46,7 @@ pub struct MlpCache {
 impl Mlp {
     /// Lays out layers `sizes[0] → sizes[1] → …`, `hidden` after every layer but the last,
     /// `output` after the last; parameters start at `*offset`, which is advanced.
-    pub fn layout(
-        sizes: &[usize],
-        hidden: Activation,
-        output: Activation,
-        offset: &mut usize,
-    ) -> Self {
+    pub fn layout(sizes: &[usize], hidden: Activation, output: Activation, offset: &mut usize) -> Self {
         let n = sizes.len().saturating_sub(1);
         let layers = (0..n)
             .map(|l| {
@@ -59,13 +54,7 @@ impl Mlp {
                 let w = *offset;
                 *offset += inp * out + out;
                 let act = if l + 1 == n { output } else { hidden };
-                Layer {
-                    inp,
-                    out,
-                    act,
-                    w,
-                    b: w + inp * out,
-                }
+                Layer { inp, out, act, w, b: w + inp * out }
             })
             .collect();
         Self { layers }
@@ -105,25 +94,13 @@ impl Mlp {
 
     /// Allocates the buffers for batches of up to `batch` rows.
     pub fn cache(&self, batch: usize) -> MlpCache {
-        let bufs = || {
-            self.layers
-                .iter()
-                .map(|l| vec![0.0; batch * l.out])
-                .collect()
-        };
-        MlpCache {
-            batch,
-            acts: bufs(),
-            deltas: bufs(),
-        }
+        let bufs = || self.layers.iter().map(|l| vec![0.0; batch * l.out]).collect();
+        MlpCache { batch, acts: bufs(), deltas: bufs() }
     }
 
     /// Forward pass of `n` rows of `x` (`[n, in]`); the output is `cache.output(n)`.
     pub fn forward(&self, params: &[f32], x: &[f32], n: usize, cache: &mut MlpCache) {
-        assert!(
-            n <= cache.batch && x.len() >= n * self.in_dim(),
-            "mlp forward: batch or input too small"
-        );
+        assert!(n <= cache.batch && x.len() >= n * self.in_dim(), "mlp forward: batch or input too small");
         for (l, layer) in self.layers.iter().enumerate() {
             let (done, rest) = cache.acts.split_at_mut(l);
             let input: &[f32] = if l == 0 { x } else { &done[l - 1] };
@@ -151,11 +128,7 @@ impl Mlp {
             let (lo, hi) = cache.deltas.split_at_mut(l);
             let dz = &mut hi[0][..n * layer.out];
             act_backward(dz, &cache.acts[l][..n * layer.out], layer.act);
-            let input: &[f32] = if l == 0 {
-                x
-            } else {
-                &cache.acts[l - 1][..n * layer.inp]
-            };
+            let input: &[f32] = if l == 0 { x } else { &cache.acts[l - 1][..n * layer.inp] };
             if let Some(g) = grads.as_deref_mut() {
                 let (gw, gb) = g[layer.w..layer.b + layer.out].split_at_mut(layer.out * layer.inp);
                 gemm_tn(layer.out, layer.inp, n, dz, input, 0.0, gw);
@@ -163,15 +136,7 @@ impl Mlp {
             }
             let w = &params[layer.w..layer.b];
             if l > 0 {
-                gemm_nn(
-                    n,
-                    layer.inp,
-                    layer.out,
-                    dz,
-                    w,
-                    0.0,
-                    &mut lo[l - 1][..n * layer.inp],
-                );
+                gemm_nn(n, layer.inp, layer.out, dz, w, 0.0, &mut lo[l - 1][..n * layer.inp]);
             }
         }
         if let (Some(dx), Some(first)) = (dx, self.layers.first()) {
@@ -211,8 +176,6 @@ impl MlpCache {
 
     /// Buffer for `∂L/∂Y` of the output layer, `[batch, out]` (use the first `n` rows).
     pub fn output_grad_mut(&mut self) -> &mut [f32] {
-        self.deltas
-            .last_mut()
-            .map_or(&mut [][..], |v| v.as_mut_slice())
+        self.deltas.last_mut().map_or(&mut [][..], |v| v.as_mut_slice())
     }
 }

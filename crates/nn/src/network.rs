@@ -119,22 +119,9 @@ impl Network {
                 if *inp == 0 || *out == 0 || hidden.contains(&0) {
                     return Err(NetError::Empty);
                 }
-                (
-                    Arch::Plain(Mlp::layout(
-                        &sizes(*inp, hidden, Some(*out)),
-                        relu,
-                        output,
-                        &mut off,
-                    )),
-                    *inp,
-                )
+                (Arch::Plain(Mlp::layout(&sizes(*inp, hidden, Some(*out)), relu, output, &mut off)), *inp)
             }
-            NetSpec::Branched {
-                inp,
-                branches,
-                hidden,
-                out,
-            } => {
+            NetSpec::Branched { inp, branches, hidden, out } => {
                 let mut bs = Vec::new();
                 for (k, (cols, widths)) in branches.iter().enumerate() {
                     if let Some(r) = cols.iter().find(|r| r.end > *inp || r.start > r.end) {
@@ -150,30 +137,17 @@ impl Network {
                         return Err(NetError::Empty);
                     }
                     let mlp = Mlp::layout(&sizes(width, widths, None), relu, relu, &mut off);
-                    bs.push(Branch {
-                        cols: cols.clone(),
-                        mlp,
-                    });
+                    bs.push(Branch { cols: cols.clone(), mlp });
                 }
                 let cat: usize = bs.iter().map(|b| b.mlp.out_dim()).sum();
                 if bs.is_empty() || *out == 0 || hidden.contains(&0) {
                     return Err(NetError::Empty);
                 }
                 let trunk = Mlp::layout(&sizes(cat, hidden, Some(*out)), relu, output, &mut off);
-                (
-                    Arch::Branched {
-                        branches: bs,
-                        trunk,
-                    },
-                    *inp,
-                )
+                (Arch::Branched { branches: bs, trunk }, *inp)
             }
         };
-        let mut net = Self {
-            arch,
-            in_dim,
-            params: vec![0.0; off],
-        };
+        let mut net = Self { arch, in_dim, params: vec![0.0; off] };
         net.for_each_mlp(|m, p| m.init(p, rng));
         Ok(net)
     }
@@ -192,9 +166,7 @@ impl Network {
     pub fn mlps(&self) -> Vec<&Mlp> {
         match &self.arch {
             Arch::Plain(m) => vec![m],
-            Arch::Branched { branches, trunk } => {
-                branches.iter().map(|b| &b.mlp).chain([trunk]).collect()
-            }
+            Arch::Branched { branches, trunk } => branches.iter().map(|b| &b.mlp).chain([trunk]).collect(),
         }
     }
 
@@ -236,11 +208,7 @@ impl Network {
 
     /// Multiply-add count of one forward row (FLOP per row = 2× this).
     pub fn macs_per_row(&self) -> usize {
-        self.mlps()
-            .iter()
-            .flat_map(|m| m.layers())
-            .map(|l| l.inp * l.out)
-            .sum()
+        self.mlps().iter().flat_map(|m| m.layers()).map(|l| l.inp * l.out).sum()
     }
 
     /// Allocates buffers for up to `batch` rows.
@@ -251,44 +219,18 @@ impl Network {
         };
         NetCache {
             batch,
-            branch_in: branches
-                .iter()
-                .map(|b| vec![0.0; batch * b.mlp.in_dim()])
-                .collect(),
+            branch_in: branches.iter().map(|b| vec![0.0; batch * b.mlp.in_dim()]).collect(),
             branch_caches: branches.iter().map(|b| b.mlp.cache(batch)).collect(),
-            concat: vec![
-                0.0;
-                batch
-                    * if branches.is_empty() {
-                        0
-                    } else {
-                        trunk.in_dim()
-                    }
-            ],
-            concat_grad: vec![
-                0.0;
-                batch
-                    * if branches.is_empty() {
-                        0
-                    } else {
-                        trunk.in_dim()
-                    }
-            ],
-            branch_dx: branches
-                .iter()
-                .map(|b| vec![0.0; batch * b.mlp.in_dim()])
-                .collect(),
+            concat: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
+            concat_grad: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
+            branch_dx: branches.iter().map(|b| vec![0.0; batch * b.mlp.in_dim()]).collect(),
             trunk: trunk.cache(batch),
         }
     }
 
     /// Forward pass of `n` rows of `x` (`[n, in_dim]`); returns the output `[n, out_dim]`.
     pub fn forward<'c>(&self, x: &[f32], n: usize, cache: &'c mut NetCache) -> &'c [f32] {
-        assert!(
-            n <= cache.batch,
-            "network forward: batch {n} exceeds cache {}",
-            cache.batch
-        );
+        assert!(n <= cache.batch, "network forward: batch {n} exceeds cache {}", cache.batch);
         match &self.arch {
             Arch::Plain(m) => m.forward(&self.params, x, n, &mut cache.trunk),
             Arch::Branched { branches, trunk } => {
@@ -296,12 +238,7 @@ impl Network {
                 let mut col0 = 0;
                 for (k, b) in branches.iter().enumerate() {
                     gather(x, self.in_dim, n, &b.cols, &mut cache.branch_in[k]);
-                    b.mlp.forward(
-                        &self.params,
-                        &cache.branch_in[k],
-                        n,
-                        &mut cache.branch_caches[k],
-                    );
+                    b.mlp.forward(&self.params, &cache.branch_in[k], n, &mut cache.branch_caches[k]);
                     let w = b.mlp.out_dim();
                     let h = cache.branch_caches[k].output(n);
                     for i in 0..n {
@@ -322,11 +259,7 @@ impl Network {
     }
 
     /// The last forward's output `[n, out_dim]` and the `∂L/∂y` buffer, borrowed together.
-    pub fn output_and_grad_mut<'c>(
-        &self,
-        cache: &'c mut NetCache,
-        n: usize,
-    ) -> (&'c [f32], &'c mut [f32]) {
+    pub fn output_and_grad_mut<'c>(&self, cache: &'c mut NetCache, n: usize) -> (&'c [f32], &'c mut [f32]) {
         cache.trunk.output_and_grad_mut(n)
     }
 
@@ -362,9 +295,8 @@ impl Network {
                     let w = b.mlp.out_dim();
                     let og = cache.branch_caches[k].output_grad_mut();
                     for i in 0..n {
-                        og[i * w..(i + 1) * w].copy_from_slice(
-                            &cache.concat_grad[i * cat + col0..i * cat + col0 + w],
-                        );
+                        og[i * w..(i + 1) * w]
+                            .copy_from_slice(&cache.concat_grad[i * cat + col0..i * cat + col0 + w]);
                     }
                     col0 += w;
                     let bdx = dx.is_some().then_some(&mut cache.branch_dx[k][..]);
@@ -412,10 +344,7 @@ fn scatter_add(g: &[f32], d: usize, n: usize, cols: &[Range<usize>], dx: &mut [f
         let mut j = 0;
         for r in cols {
             let src = &g[i * w + j..i * w + j + r.len()];
-            dx[i * d + r.start..i * d + r.end]
-                .iter_mut()
-                .zip(src)
-                .for_each(|(a, b)| *a += b);
+            dx[i * d + r.start..i * d + r.end].iter_mut().zip(src).for_each(|(a, b)| *a += b);
             j += r.len();
         }
     }

@@ -22,12 +22,7 @@ pub struct AdamConfig {
 impl AdamConfig {
     /// PyTorch defaults with learning rate `lr`.
     pub fn with_lr(lr: f32) -> Self {
-        Self {
-            lr,
-            beta1: 0.9,
-            beta2: 0.999,
-            eps: 1e-8,
-        }
+        Self { lr, beta1: 0.9, beta2: 0.999, eps: 1e-8 }
     }
 }
 
@@ -47,37 +42,19 @@ pub struct Adam {
 impl Adam {
     /// Zero state for `n` parameters.
     pub fn new(n: usize, cfg: AdamConfig) -> Self {
-        Self {
-            cfg,
-            m: vec![0.0; n],
-            v: vec![0.0; n],
-            t: 0,
-        }
+        Self { cfg, m: vec![0.0; n], v: vec![0.0; n], t: 0 }
     }
 
     /// One fused step on `params` with gradient `grads` (same length).
     pub fn step(&mut self, params: &mut [f32], grads: &[f32]) {
-        assert!(
-            params.len() == self.m.len() && grads.len() == self.m.len(),
-            "adam: length mismatch"
-        );
+        assert!(params.len() == self.m.len() && grads.len() == self.m.len(), "adam: length mismatch");
         self.t += 1;
-        let AdamConfig {
-            lr,
-            beta1: b1,
-            beta2: b2,
-            eps,
-        } = self.cfg;
+        let AdamConfig { lr, beta1: b1, beta2: b2, eps } = self.cfg;
         let bc1 = 1.0 - (b1 as f64).powi(self.t as i32);
         let bc2 = 1.0 - (b2 as f64).powi(self.t as i32);
         let step = (lr as f64 / bc1) as f32;
         let inv_sqrt_bc2 = (1.0 / bc2.sqrt()) as f32;
-        for (((p, &g), m), v) in params
-            .iter_mut()
-            .zip(grads)
-            .zip(&mut self.m)
-            .zip(&mut self.v)
-        {
+        for (((p, &g), m), v) in params.iter_mut().zip(grads).zip(&mut self.m).zip(&mut self.v) {
             *m = b1 * *m + (1.0 - b1) * g;
             *v = b2 * *v + (1.0 - b2) * g * g;
             *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
@@ -88,19 +65,12 @@ impl Adam {
 /// Soft target update `target ← τ·source + (1−τ)·target`.
 pub fn polyak(target: &mut [f32], source: &[f32], tau: f32) {
     assert_eq!(target.len(), source.len(), "polyak: length mismatch");
-    target
-        .iter_mut()
-        .zip(source)
-        .for_each(|(t, &s)| *t += tau * (s - *t));
+    target.iter_mut().zip(source).for_each(|(t, &s)| *t += tau * (s - *t));
 }
 
 /// Scales `grads` so that its L2 norm is at most `max_norm`; returns the norm before clipping.
 pub fn clip_grad_norm(grads: &mut [f32], max_norm: f32) -> f32 {
-    let norm = grads
-        .iter()
-        .map(|g| (*g as f64) * (*g as f64))
-        .sum::<f64>()
-        .sqrt() as f32;
+    let norm = grads.iter().map(|g| (*g as f64) * (*g as f64)).sum::<f64>().sqrt() as f32;
     if norm > max_norm && norm > 0.0 {
         let s = max_norm / (norm + 1e-6);
         grads.iter_mut().for_each(|g| *g *= s);

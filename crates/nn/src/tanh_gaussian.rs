@@ -45,14 +45,7 @@ pub fn sample_row(head: &[f32], eps: &[f32], a: &mut [f32]) -> f32 {
 }
 
 /// Backward of [`sample_row`]: writes `∂L/∂head` (`[∂μ ‖ ∂h]`) from `g_a` (length d) and `g_p`.
-pub fn backward_row(
-    head: &[f32],
-    eps: &[f32],
-    a: &[f32],
-    g_a: &[f32],
-    g_p: f32,
-    d_head: &mut [f32],
-) {
+pub fn backward_row(head: &[f32], eps: &[f32], a: &[f32], g_a: &[f32], g_p: f32, d_head: &mut [f32]) {
     let d = a.len();
     let h = &head[d..];
     let (d_mu, d_h) = d_head.split_at_mut(d);
@@ -69,7 +62,5 @@ pub fn backward_row(
 /// Deterministic action `tanh μ` of one row (evaluation).
 pub fn mean_action_row(head: &[f32], a: &mut [f32]) {
     let d = a.len();
-    a.iter_mut()
-        .zip(&head[..d])
-        .for_each(|(a, m)| *a = m.tanh());
+    a.iter_mut().zip(&head[..d]).for_each(|(a, m)| *a = m.tanh());
 }

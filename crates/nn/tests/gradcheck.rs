@@ -16,11 +16,7 @@ fn check_network(spec: NetSpec, out_act: Activation, seed: u64) {
     let c: Vec<f32> = (0..n * dout).map(|_| rng.gen_range(-1.0..1.0)).collect();
     let mut cache = net.cache(n);
     let loss = |net: &Network, x: &[f32], cache: &mut hexapod_nn::NetCache| -> f64 {
-        net.forward(x, n, cache)
-            .iter()
-            .zip(&c)
-            .map(|(y, c)| (*y as f64) * (*c as f64))
-            .sum()
+        net.forward(x, n, cache).iter().zip(&c).map(|(y, c)| (*y as f64) * (*c as f64)).sum()
     };
     loss(&net, &x, &mut cache);
     net.output_grad_mut(&mut cache)[..n * dout].copy_from_slice(&c);
@@ -60,33 +56,14 @@ fn check_network(spec: NetSpec, out_act: Activation, seed: u64) {
 
 #[test]
 fn dense_layer_identity_relu_tanh() {
-    for (k, act) in [Activation::Identity, Activation::Relu, Activation::Tanh]
-        .into_iter()
-        .enumerate()
-    {
-        check_network(
-            NetSpec::Plain {
-                inp: 4,
-                hidden: vec![],
-                out: 3,
-            },
-            act,
-            10 + k as u64,
-        );
+    for (k, act) in [Activation::Identity, Activation::Relu, Activation::Tanh].into_iter().enumerate() {
+        check_network(NetSpec::Plain { inp: 4, hidden: vec![], out: 3 }, act, 10 + k as u64);
     }
 }
 
 #[test]
 fn plain_mlp_relu_hidden_tanh_output() {
-    check_network(
-        NetSpec::Plain {
-            inp: 6,
-            hidden: vec![7, 5],
-            out: 3,
-        },
-        Activation::Tanh,
-        3,
-    );
+    check_network(NetSpec::Plain { inp: 6, hidden: vec![7, 5], out: 3 }, Activation::Tanh, 3);
 }
 
 #[test]
@@ -120,10 +97,6 @@ fn tanh_gaussian_backward_matches_finite_differences() {
         p[i] += 1e-3;
         m[i] -= 1e-3;
         let fd = (f(&p) - f(&m)) / 2e-3;
-        assert!(
-            (fd - dh[i] as f64).abs() < 1e-2 * (1.0 + fd.abs()),
-            "entry {i}: fd {fd} vs {}",
-            dh[i]
-        );
+        assert!((fd - dh[i] as f64).abs() < 1e-2 * (1.0 + fd.abs()), "entry {i}: fd {fd} vs {}", dh[i]);
     }
 }

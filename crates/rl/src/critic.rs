@@ -81,11 +81,7 @@ impl QNet {
         rng: &mut impl Rng,
     ) -> Result<Self, NetError> {
         let net = Network::new(
-            &NetSpec::Plain {
-                inp,
-                hidden: hidden.to_vec(),
-                out: 1,
-            },
+            &NetSpec::Plain { inp, hidden: hidden.to_vec(), out: 1 },
             Activation::Identity,
             rng,
         )?;
@@ -109,13 +105,8 @@ impl QNet {
     fn fit(&mut self, sa: &[f32], y: &[f32], q: &mut [f32]) -> (f32, f32) {
         let n = y.len();
         self.forward(sa, n, false, q);
-        let loss = critic_loss(
-            &q[..n],
-            y,
-            &mut self.net.output_grad_mut(&mut self.cache)[..n],
-        );
-        self.net
-            .backward(sa, n, &mut self.cache, Some(&mut self.grads), None);
+        let loss = critic_loss(&q[..n], y, &mut self.net.output_grad_mut(&mut self.cache)[..n]);
+        self.net.backward(sa, n, &mut self.cache, Some(&mut self.grads), None);
         self.opt.step(&mut self.net.params, &self.grads);
         (loss, q[..n].iter().sum::<f32>() / n as f32)
     }
@@ -133,10 +124,7 @@ impl TwinCritic {
     ) -> Result<Self, NetError> {
         let inp = obs_dim + act_dim;
         Ok(Self {
-            q: [
-                QNet::new(inp, hidden, batch, lr, rng)?,
-                QNet::new(inp, hidden, batch, lr, rng)?,
-            ],
+            q: [QNet::new(inp, hidden, batch, lr, rng)?, QNet::new(inp, hidden, batch, lr, rng)?],
             obs_dim,
             act_dim,
             sa: vec![0.0; batch * inp],
@@ -165,10 +153,7 @@ impl TwinCritic {
         let sa = &self.sa;
         let [q1, q2] = &mut self.q;
         let [o1, o2] = &mut self.q_out;
-        par(
-            || q1.forward(sa, n, target, o1),
-            || q2.forward(sa, n, target, o2),
-        );
+        par(|| q1.forward(sa, n, target, o1), || q2.forward(sa, n, target, o2));
     }
 
     /// One Adam step of both critics towards `y` on the current inputs (eq. 4).
@@ -177,11 +162,7 @@ impl TwinCritic {
         let [q1, q2] = &mut self.q;
         let [o1, o2] = &mut self.q_out;
         let ((l1, m1), (l2, _)) = par(|| q1.fit(sa, y, o1), || q2.fit(sa, y, o2));
-        CriticLosses {
-            qf1_loss: l1,
-            qf2_loss: l2,
-            qf1_mean: m1,
-        }
+        CriticLosses { qf1_loss: l1, qf2_loss: l2, qf1_mean: m1 }
     }
 
     /// Online `Q(s,a)` of the current inputs and `∂(scale·Q_sel)/∂a` into `da` (`[n, act_dim]`),
@@ -202,25 +183,13 @@ impl TwinCritic {
         let [q1, q2] = &mut self.q;
         let skip2 = which == ActorQ::First;
         par(
-            || {
-                q1.net
-                    .backward(sa, n, &mut q1.cache, None, Some(&mut q1.dsa))
-            },
-            || {
-                (!skip2).then(|| {
-                    q2.net
-                        .backward(sa, n, &mut q2.cache, None, Some(&mut q2.dsa))
-                })
-            },
+            || q1.net.backward(sa, n, &mut q1.cache, None, Some(&mut q1.dsa)),
+            || (!skip2).then(|| q2.net.backward(sa, n, &mut q2.cache, None, Some(&mut q2.dsa))),
         );
         let (o, a) = (self.obs_dim, self.act_dim);
         for i in 0..n {
             for j in 0..a {
-                let g2 = if skip2 {
-                    0.0
-                } else {
-                    self.q[1].dsa[i * (o + a) + o + j]
-                };
+                let g2 = if skip2 { 0.0 } else { self.q[1].dsa[i * (o + a) + o + j] };
                 da[i * a + j] = self.q[0].dsa[i * (o + a) + o + j] + g2;
             }
         }

@@ -6,6 +6,7 @@
 //! functions driven in chunks by the caller ([`OffPolicyTrainer::run`], [`ppo::PpoTrainer`]),
 //! with a hook receiving episode ends and per-update losses.
 
+pub mod bench;
 pub mod critic;
 pub mod env;
 pub mod nets;
@@ -14,6 +15,7 @@ pub mod pendulum;
 pub mod replay;
 pub mod sac;
 
+pub use bench::{bench_learner, LearnerBench};
 pub use env::{StepBatch, VecEnv};
 pub use nets::{ActorArch, BranchConfig};
 pub use offpolicy::{

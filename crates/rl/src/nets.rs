@@ -43,9 +43,7 @@ impl Default for ActorArch {
     /// `Mlp { hidden: [256, 256] }`: the paper's split needs the environment's layout, see
     /// [`ActorArch::paper`].
     fn default() -> Self {
-        Self::Mlp {
-            hidden: vec![256, 256],
-        }
+        Self::Mlp { hidden: vec![256, 256] }
     }
 }
 
@@ -54,14 +52,8 @@ impl ActorArch {
     pub fn paper(torso: Vec<Range<usize>>, legs: Vec<Range<usize>>) -> Self {
         Self::Split {
             branches: vec![
-                BranchConfig {
-                    cols: torso,
-                    widths: vec![128],
-                },
-                BranchConfig {
-                    cols: legs,
-                    widths: vec![128],
-                },
+                BranchConfig { cols: torso, widths: vec![128] },
+                BranchConfig { cols: legs, widths: vec![128] },
             ],
             hidden: vec![256],
         }
@@ -70,17 +62,10 @@ impl ActorArch {
     /// The engine spec for `obs_dim` inputs and `out` outputs.
     pub fn spec(&self, obs_dim: usize, out: usize) -> NetSpec {
         match self {
-            Self::Mlp { hidden } => NetSpec::Plain {
-                inp: obs_dim,
-                hidden: hidden.clone(),
-                out,
-            },
+            Self::Mlp { hidden } => NetSpec::Plain { inp: obs_dim, hidden: hidden.clone(), out },
             Self::Split { branches, hidden } => NetSpec::Branched {
                 inp: obs_dim,
-                branches: branches
-                    .iter()
-                    .map(|b| (b.cols.clone(), b.widths.clone()))
-                    .collect(),
+                branches: branches.iter().map(|b| (b.cols.clone(), b.widths.clone())).collect(),
                 hidden: hidden.clone(),
                 out,
             },

@@ -30,12 +30,7 @@ pub struct ReplayConfig {
 
 impl Default for ReplayConfig {
     fn default() -> Self {
-        Self {
-            buffer_size: 1_000_000,
-            batch_size: 256,
-            learning_starts: 10_000,
-            updates_per_step: 1,
-        }
+        Self { buffer_size: 1_000_000, batch_size: 256, learning_starts: 10_000, updates_per_step: 1 }
     }
 }
 
@@ -131,29 +126,17 @@ impl OffPolicyTrainer {
         for _ in 0..vector_steps {
             if self.env_steps < self.cfg.learning_starts {
                 let rng = agent.rng();
-                self.act
-                    .iter_mut()
-                    .for_each(|v| *v = rng.gen_range(-1.0..1.0));
+                self.act.iter_mut().for_each(|v| *v = rng.gen_range(-1.0..1.0));
             } else {
                 agent.act_explore(&self.obs, n, &mut self.act);
             }
             env.step(&self.act, &mut self.step)?;
             for i in 0..n {
                 let s = &self.step;
-                let next = if s.done(i) {
-                    &s.final_obs[i * o..(i + 1) * o]
-                } else {
-                    &s.obs[i * o..(i + 1) * o]
-                };
+                let next =
+                    if s.done(i) { &s.final_obs[i * o..(i + 1) * o] } else { &s.obs[i * o..(i + 1) * o] };
                 let (obs_i, act_i) = (&self.obs[i * o..(i + 1) * o], &self.act[i * a..(i + 1) * a]);
-                self.replay.push(
-                    obs_i,
-                    act_i,
-                    s.reward[i],
-                    next,
-                    s.terminated[i],
-                    s.truncated[i],
-                );
+                self.replay.push(obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]);
                 self.ep_ret[i] += s.reward[i];
                 self.ep_len[i] += 1;
                 self.env_steps += 1;
@@ -226,8 +209,5 @@ pub fn evaluate<E: VecEnv>(
         obs.copy_from_slice(&step.obs);
     }
     let mean_return = returns.iter().sum::<f32>() / returns.len().max(1) as f32;
-    Ok(EvalResult {
-        mean_return,
-        returns,
-    })
+    Ok(EvalResult { mean_return, returns })
 }

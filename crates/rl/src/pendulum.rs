@@ -43,9 +43,7 @@ impl Pendulum {
             th: vec![0.0; num_envs],
             thdot: vec![0.0; num_envs],
             t: vec![0; num_envs],
-            rngs: (0..num_envs)
-                .map(|i| ChaCha8Rng::seed_from_u64(i as u64))
-                .collect(),
+            rngs: (0..num_envs).map(|i| ChaCha8Rng::seed_from_u64(i as u64)).collect(),
         }
     }
 
@@ -77,8 +75,7 @@ impl VecEnv for Pendulum {
 
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), NoError> {
         for i in 0..self.num_envs() {
-            self.rngs[i] =
-                ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9E37_79B9).wrapping_add(i as u64));
+            self.rngs[i] = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9E37_79B9).wrapping_add(i as u64));
             self.reset_one(i);
             self.write_obs(i, obs_out);
         }
@@ -90,8 +87,7 @@ impl VecEnv for Pendulum {
             let u = (actions[i].clamp(-1.0, 1.0)) * MAX_TORQUE;
             let (th, thdot) = (self.th[i], self.thdot[i]);
             let cost = angle_normalize(th).powi(2) + 0.1 * thdot * thdot + 0.001 * u * u;
-            let new_thdot =
-                (thdot + (3.0 * G / 2.0 * th.sin() + 3.0 * u) * DT).clamp(-MAX_SPEED, MAX_SPEED);
+            let new_thdot = (thdot + (3.0 * G / 2.0 * th.sin() + 3.0 * u) * DT).clamp(-MAX_SPEED, MAX_SPEED);
             self.th[i] = th + new_thdot * DT;
             self.thdot[i] = new_thdot;
             self.t[i] += 1;

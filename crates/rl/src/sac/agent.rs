@@ -76,17 +76,10 @@ pub struct Sac {
 
 impl Sac {
     /// Builds the networks for `obs_dim` observations and `act_dim` actions, on `threads` threads.
-    pub fn new(
-        cfg: SacConfig,
-        obs_dim: usize,
-        act_dim: usize,
-        threads: usize,
-    ) -> Result<Self, RlError> {
+    pub fn new(cfg: SacConfig, obs_dim: usize, act_dim: usize, threads: usize) -> Result<Self, RlError> {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let b = cfg.replay.batch_size.max(1);
-        let actor = cfg
-            .actor
-            .build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;
+        let actor = cfg.actor.build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;
         let critics = TwinCritic::new(obs_dim, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
         let s = Scratch {
             eps: vec![0.0; b * act_dim],
@@ -141,11 +134,8 @@ impl Sac {
         let head = self.actor.forward(obs, n, &mut self.actor_cache);
         for i in 0..n {
             let h = &head[i * 2 * a..(i + 1) * 2 * a];
-            self.s.logp[i] = sample_row(
-                h,
-                &self.s.eps[i * a..(i + 1) * a],
-                &mut self.s.act[i * a..(i + 1) * a],
-            );
+            self.s.logp[i] =
+                sample_row(h, &self.s.eps[i * a..(i + 1) * a], &mut self.s.act[i * a..(i + 1) * a]);
         }
     }
 
@@ -157,14 +147,7 @@ impl Sac {
         self.critics.target_min(n, &mut self.s.min_q);
         for i in 0..n {
             let g = self.cfg.gamma;
-            self.s.y[i] = soft_q_target(
-                b.rew[i],
-                b.terminated[i],
-                self.s.min_q[i],
-                self.s.logp[i],
-                g,
-                alpha,
-            );
+            self.s.y[i] = soft_q_target(b.rew[i], b.terminated[i], self.s.min_q[i], self.s.logp[i], g, alpha);
         }
     }
 
@@ -174,30 +157,17 @@ impl Sac {
         self.sample_actions(obs, n);
         self.critics.set_inputs(obs, &self.s.act, n);
         // ∂L/∂a = −(1/n)·∂min Q/∂a ; ∂L/∂log π = α/n.
-        let mean_q = self
-            .critics
-            .action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
+        let mean_q = self.critics.action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
         let mean_logp = self.s.logp[..n].iter().sum::<f32>() / n as f32;
         let gp = alpha / n as f32;
         let (head, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
         for i in 0..n {
             let (r, r2) = (i * a..(i + 1) * a, i * 2 * a..(i + 1) * 2 * a);
-            let (eps, act, da) = (
-                &self.s.eps[r.clone()],
-                &self.s.act[r.clone()],
-                &self.s.da[r],
-            );
+            let (eps, act, da) = (&self.s.eps[r.clone()], &self.s.act[r.clone()], &self.s.da[r]);
             backward_row(&head[r2.clone()], eps, act, da, gp, &mut d_head[r2]);
         }
-        self.actor.backward(
-            obs,
-            n,
-            &mut self.actor_cache,
-            Some(&mut self.actor_grads),
-            None,
-        );
-        self.actor_opt
-            .step(&mut self.actor.params, &self.actor_grads);
+        self.actor.backward(obs, n, &mut self.actor_cache, Some(&mut self.actor_grads), None);
+        self.actor_opt.step(&mut self.actor.params, &self.actor_grads);
         (actor_objective(alpha, mean_logp, mean_q), mean_logp)
     }
 
@@ -229,13 +199,7 @@ impl Sac {
         let alpha_loss = self.alpha_step(log_pi);
         self.critics.update_targets(self.cfg.tau);
         self.updates += 1;
-        SacLosses {
-            critic,
-            actor_loss,
-            alpha_loss,
-            alpha: self.alpha(),
-            log_pi,
-        }
+        SacLosses { critic, actor_loss, alpha_loss, alpha: self.alpha(), log_pi }
     }
 
     /// Actions for `n` observation rows: sampled (`deterministic = false`) or `tanh μ`.
@@ -246,16 +210,12 @@ impl Sac {
         let a = self.act_dim;
         let head = self.actor.forward(obs, n, &mut self.act_cache);
         for i in 0..n {
-            let (h, o) = (
-                &head[i * 2 * a..(i + 1) * 2 * a],
-                &mut out[i * a..(i + 1) * a],
-            );
+            let (h, o) = (&head[i * 2 * a..(i + 1) * 2 * a], &mut out[i * a..(i + 1) * a]);
             if deterministic {
                 mean_action_row(h, o);
             } else {
                 let eps = &mut self.s.act_noise;
-                eps.iter_mut()
-                    .for_each(|e| *e = StandardNormal.sample(&mut self.rng));
+                eps.iter_mut().for_each(|e| *e = StandardNormal.sample(&mut self.rng));
                 sample_row(h, eps, o);
             }
         }

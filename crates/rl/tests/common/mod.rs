@@ -1,26 +1,17 @@
 //! Shared helpers of the learning tests.
 #![allow(dead_code)]
 
-use hexapod_rl::{
-    evaluate, ActorArch, OffPolicyAgent, OffPolicyTrainer, Pendulum, Policy, ReplayConfig,
-};
+use hexapod_rl::{evaluate, ActorArch, OffPolicyAgent, OffPolicyTrainer, Pendulum, Policy, ReplayConfig};
 use std::ops::ControlFlow;
 
 /// Small-network replay settings for the pendulum.
 pub fn pendulum_replay(learning_starts: u64) -> ReplayConfig {
-    ReplayConfig {
-        buffer_size: 20_000,
-        batch_size: 128,
-        learning_starts,
-        updates_per_step: 1,
-    }
+    ReplayConfig { buffer_size: 20_000, batch_size: 128, learning_starts, updates_per_step: 1 }
 }
 
 /// `[64, 64]` actor.
 pub fn small_actor() -> ActorArch {
-    ActorArch::Mlp {
-        hidden: vec![64, 64],
-    }
+    ActorArch::Mlp { hidden: vec![64, 64] }
 }
 
 /// Trains `agent` for `steps` env transitions on one pendulum, then evaluates 10 episodes.
@@ -44,10 +35,6 @@ pub fn train_and_eval<A: OffPolicyAgent + Policy>(
     assert!(flow.is_continue());
     let mut eval_env = Pendulum::new(5);
     let r = evaluate(agent, &mut eval_env, 10, seed + 1000).expect("eval");
-    eprintln!(
-        "last train returns {:?}; eval {:?}",
-        &last[last.len().saturating_sub(5)..],
-        r.returns
-    );
+    eprintln!("last train returns {:?}; eval {:?}", &last[last.len().saturating_sub(5)..], r.returns);
     r.mean_return
 }
