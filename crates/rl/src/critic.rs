@@ -61,6 +61,12 @@ fn par<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + S
     }
 }
 
+/// One-step TD target `r + γ(1 − d)·v'`, where `d` = 1 only for true termination (a
+/// time-limit truncation still bootstraps) and `v'` is the next-state value estimate.
+pub fn td_target(r: f32, terminated: f32, v_next: f32, gamma: f32) -> f32 {
+    r + gamma * (1.0 - terminated) * v_next
+}
+
 /// `J_Q = mean ½(q − y)²` (eq. 4); writes `∂J/∂q = (q − y)/n` into `dq`.
 pub fn critic_loss(q: &[f32], y: &[f32], dq: &mut [f32]) -> f32 {
     let n = q.len() as f32;

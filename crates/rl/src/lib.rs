@@ -14,6 +14,7 @@ pub mod offpolicy;
 pub mod pendulum;
 pub mod replay;
 pub mod sac;
+pub mod td3;
 
 pub use bench::{bench_learner, LearnerBench};
 pub use env::{StepBatch, VecEnv};
@@ -24,6 +25,7 @@ pub use offpolicy::{
 pub use pendulum::Pendulum;
 pub use replay::{Batch, ReplayBuffer};
 pub use sac::{Sac, SacConfig, SacLosses};
+pub use td3::{Td3, Td3Config, Td3Losses};
 
 /// Errors of building or running a learner.
 #[derive(Debug, thiserror::Error)]

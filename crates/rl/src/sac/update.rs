@@ -1,6 +1,8 @@
 //! The SAC equations, one small function each (paper eq. 5, 9, 11; eq. 4 is
 //! [`crate::critic::critic_loss`], eq. 6 and 10 are `hexapod_nn::tanh_gaussian`).
 
+use crate::critic::td_target;
+
 /// Clipped double-Q soft target (eq. 3 and 5 with the minimum of the two target critics):
 /// `ŷ = r + γ(1 − d)(min_i Q'_i(s', a') − α log π(a'|s'))`, `a' ~ π(·|s')`.
 /// `d` is 1 only for true termination: a time-limit truncation still bootstraps.
@@ -12,7 +14,7 @@ pub fn soft_q_target(
     gamma: f32,
     alpha: f32,
 ) -> f32 {
-    r + gamma * (1.0 - terminated) * (min_q_next - alpha * logp_next)
+    td_target(r, terminated, min_q_next - alpha * logp_next, gamma)
 }
 
 /// Per-sample actor objective (eq. 9 up to the constant `log Z`, scaled by α):
