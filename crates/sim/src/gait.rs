@@ -46,13 +46,7 @@ impl TripodParams {
     /// A fast preset near the robot's servo-speed limit, aimed at the paper's 0.4 m/s
     /// (stride 120 mm, period 0.5 s, step 25 mm, body 0.09 m: the facts file's sweep).
     pub fn fast() -> Self {
-        Self {
-            stride: 0.120,
-            step_height: 0.025,
-            period: 0.5,
-            body_height: 0.09,
-            ..Self::default()
-        }
+        Self { stride: 0.120, step_height: 0.025, period: 0.5, body_height: 0.09, ..Self::default() }
     }
 
     /// Nominal forward speed [m/s] = 2·stride / period.
@@ -72,9 +66,7 @@ impl TripodParams {
         ];
         for (name, v, lo, hi) in checks {
             if !(lo..=hi).contains(&v) {
-                return Err(format!(
-                    "gait parameter `{name}` = {v} outside [{lo}, {hi}]"
-                ));
+                return Err(format!("gait parameter `{name}` = {v} outside [{lo}, {hi}]"));
             }
         }
         Ok(())
@@ -115,11 +107,7 @@ impl TripodGait {
     /// Joint targets [rad] at time `t` [s] since the gait started.
     pub fn targets(&self, t: f64) -> Result<[f64; 18], IkError> {
         let p = &self.params;
-        let ramp = if p.ramp_time > 0.0 {
-            (t / p.ramp_time).min(1.0)
-        } else {
-            1.0
-        };
+        let ramp = if p.ramp_time > 0.0 { (t / p.ramp_time).min(1.0) } else { 1.0 };
         let mut q = [0.0; 18];
         for (i, leg) in self.spec.legs.iter().enumerate() {
             let phase = (t / p.period + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
@@ -147,10 +135,7 @@ mod tests {
         let mut prev = foot_offset(0.0, s, h);
         for i in 1..=n {
             let cur = foot_offset(i as f64 / n as f64 % 1.0, s, h);
-            assert!(
-                (cur.0 - prev.0).abs() < 2e-3 && (cur.1 - prev.1).abs() < 2e-3,
-                "jump at {i}"
-            );
+            assert!((cur.0 - prev.0).abs() < 2e-3 && (cur.1 - prev.1).abs() < 2e-3, "jump at {i}");
             prev = cur;
         }
     }

@@ -30,11 +30,7 @@ pub fn foot_position(spec: &RobotSpec, leg: &LegMount, q: [f64; 3]) -> [f64; 3] 
     let r = lc + lf * q[1].cos() + lt * (q[1] + q[2]).cos();
     let z = lf * q[1].sin() + lt * (q[1] + q[2]).sin();
     let a = leg.rest_yaw + q[0];
-    [
-        leg.hip[0] + r * a.cos(),
-        leg.hip[1] + r * a.sin(),
-        leg.hip[2] + z,
-    ]
+    [leg.hip[0] + r * a.cos(), leg.hip[1] + r * a.sin(), leg.hip[2] + z]
 }
 
 /// Joint angles that put the foot centre at `target` (torso frame), knee above the foot.
@@ -54,11 +50,7 @@ pub fn leg_ik(spec: &RobotSpec, leg: &LegMount, target: [f64; 3]) -> Result<[f64
     let (min, max) = ((lf - lt).abs(), lf + lt);
     let d = d2.sqrt();
     if d < min || d > max {
-        return Err(IkError::OutOfReach {
-            distance: d,
-            min,
-            max,
-        });
+        return Err(IkError::OutOfReach { distance: d, min, max });
     }
     let cos_q3 = ((d2 - lf * lf - lt * lt) / (2.0 * lf * lt)).clamp(-1.0, 1.0);
     let q3 = -cos_q3.acos();
@@ -71,11 +63,7 @@ pub fn leg_ik(spec: &RobotSpec, leg: &LegMount, target: [f64; 3]) -> Result<[f64
 pub fn neutral_foot(spec: &RobotSpec, leg: &LegMount) -> [f64; 3] {
     let (s, c) = leg.rest_yaw.sin_cos();
     let z = -(spec.stance_height - spec.foot_radius);
-    [
-        leg.hip[0] + spec.stance_radius * c,
-        leg.hip[1] + spec.stance_radius * s,
-        z,
-    ]
+    [leg.hip[0] + spec.stance_radius * c, leg.hip[1] + spec.stance_radius * s, z]
 }
 
 /// Neutral joint angles of all 18 joints, leg-major in [`crate::robot::LegId::ALL`] order.
@@ -100,11 +88,7 @@ mod tests {
             let p = foot_position(&spec, leg, q);
             let q2 = leg_ik(&spec, leg, p).expect("reachable");
             for k in 0..3 {
-                assert!(
-                    (q[k] - q2[k]).abs() < 1e-9,
-                    "{:?} joint {k}: {q:?} vs {q2:?}",
-                    leg.id
-                );
+                assert!((q[k] - q2[k]).abs() < 1e-9, "{:?} joint {k}: {q:?} vs {q2:?}", leg.id);
             }
         }
     }
@@ -123,9 +107,6 @@ mod tests {
     fn out_of_reach_is_an_error() {
         let spec = RobotSpec::jethexa();
         let leg = &spec.legs[0];
-        assert!(matches!(
-            leg_ik(&spec, leg, [1.0, 1.0, 0.0]),
-            Err(IkError::OutOfReach { .. })
-        ));
+        assert!(matches!(leg_ik(&spec, leg, [1.0, 1.0, 0.0]), Err(IkError::OutOfReach { .. })));
     }
 }

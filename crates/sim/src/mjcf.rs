@@ -27,11 +27,7 @@ pub struct PhysicsOptions {
 
 impl Default for PhysicsOptions {
     fn default() -> Self {
-        Self {
-            timestep: 0.002,
-            integrator: "implicitfast",
-            fixed_base: false,
-        }
+        Self { timestep: 0.002, integrator: "implicitfast", fixed_base: false }
     }
 }
 
@@ -63,11 +59,7 @@ pub enum Ground {
 pub const HFIELD_NAME: &str = "terrain";
 
 /// Generate a scene: ground + JetHexa standing in its neutral pose above the origin.
-pub fn scene_xml(
-    spec: &RobotSpec,
-    ground: &Ground,
-    opts: &PhysicsOptions,
-) -> Result<String, IkError> {
+pub fn scene_xml(spec: &RobotSpec, ground: &Ground, opts: &PhysicsOptions) -> Result<String, IkError> {
     let q = neutral_pose(spec)?;
     let mut x = String::with_capacity(16 * 1024);
     let _ = writeln!(x, "<mujoco model=\"jethexa\">");
@@ -80,10 +72,7 @@ pub fn scene_xml(
     write_defaults(&mut x, spec);
     write_assets(&mut x, ground);
     let _ = writeln!(x, "  <worldbody>");
-    let _ = writeln!(
-        x,
-        "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>"
-    );
+    let _ = writeln!(x, "    <light pos=\"0 0 3\" dir=\"0 0 -1\" directional=\"true\"/>");
     write_ground(&mut x, ground);
     write_robot(&mut x, spec, opts.fixed_base);
     let _ = writeln!(x, "  </worldbody>");
@@ -111,14 +100,8 @@ fn write_defaults(x: &mut String, spec: &RobotSpec) {
         "    <position kp=\"{}\" kv=\"{}\" forcerange=\"{} {}\"/>",
         s.kp, s.kv, -s.stall_torque, s.stall_torque
     );
-    let _ = writeln!(
-        x,
-        "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" rgba=\"0.25 0.27 0.3 1\"/>"
-    );
-    let _ = writeln!(
-        x,
-        "    <default class=\"body\"><geom contype=\"4\" conaffinity=\"0\"/></default>"
-    );
+    let _ = writeln!(x, "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\" rgba=\"0.25 0.27 0.3 1\"/>");
+    let _ = writeln!(x, "    <default class=\"body\"><geom contype=\"4\" conaffinity=\"0\"/></default>");
     let _ = writeln!(
         x,
         "    <default class=\"leg\"><geom contype=\"2\" conaffinity=\"3\" friction=\"{} 0.005 0.0001\"/></default>",
@@ -133,10 +116,7 @@ fn write_assets(x: &mut String, ground: &Ground) {
         x,
         "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".55 .6 .55\" rgb2=\".45 .5 .45\" width=\"64\" height=\"64\"/>"
     );
-    let _ = writeln!(
-        x,
-        "    <material name=\"ground\" texture=\"grid\" texrepeat=\"8 8\"/>"
-    );
+    let _ = writeln!(x, "    <material name=\"ground\" texture=\"grid\" texrepeat=\"8 8\"/>");
     if let Ground::HField(h) = ground {
         let _ = write!(
             x,
@@ -156,10 +136,8 @@ fn write_ground(x: &mut String, ground: &Ground) {
     let common = "contype=\"1\" conaffinity=\"5\" friction=\"1 0.005 0.0001\" material=\"ground\"";
     match ground {
         Ground::Plane => {
-            let _ = writeln!(
-                x,
-                "    <geom name=\"{HFIELD_NAME}\" type=\"plane\" size=\"20 20 0.1\" {common}/>"
-            );
+            let _ =
+                writeln!(x, "    <geom name=\"{HFIELD_NAME}\" type=\"plane\" size=\"20 20 0.1\" {common}/>");
         }
         Ground::HField(h) => {
             let _ = writeln!(
@@ -173,11 +151,7 @@ fn write_ground(x: &mut String, ground: &Ground) {
 
 fn write_robot(x: &mut String, spec: &RobotSpec, fixed_base: bool) {
     let h = spec.torso_half;
-    let z = if fixed_base {
-        0.5
-    } else {
-        spec.stance_height + 0.005
-    };
+    let z = if fixed_base { 0.5 } else { spec.stance_height + 0.005 };
     let _ = writeln!(x, "    <body name=\"torso\" pos=\"0 0 {z}\">");
     if !fixed_base {
         let _ = writeln!(x, "      <freejoint name=\"root\"/>");
@@ -200,11 +174,7 @@ const FOOT_MASS: f64 = 0.005;
 fn write_leg(x: &mut String, spec: &RobotSpec, id: LegId, hip: [f64; 3], yaw: f64) {
     let n = |k| RobotSpec::joint_name(id, k);
     let r = |k: JointKind| spec.range(k);
-    let (lc, lf, lt) = (
-        spec.coxa.length,
-        spec.femur.length,
-        spec.tibia_to_foot_centre(),
-    );
+    let (lc, lf, lt) = (spec.coxa.length, spec.femur.length, spec.tibia_to_foot_centre());
     let (rc, rf, rt) = (r(JointKind::Coxa), r(JointKind::Femur), r(JointKind::Tibia));
     let i = "      ";
     let _ = writeln!(
@@ -228,11 +198,7 @@ fn write_leg(x: &mut String, spec: &RobotSpec, id: LegId, hip: [f64; 3], yaw: f6
         "{i}  <geom type=\"capsule\" fromto=\"0 0 0 {lc} 0 0\" size=\"{}\" mass=\"{}\"/>",
         spec.coxa.radius, spec.coxa.mass
     );
-    let _ = writeln!(
-        x,
-        "{i}  <body name=\"{}\" pos=\"{lc} 0 0\">",
-        n(JointKind::Femur)
-    );
+    let _ = writeln!(x, "{i}  <body name=\"{}\" pos=\"{lc} 0 0\">", n(JointKind::Femur));
     let _ = writeln!(
         x,
         "{i}    <joint name=\"{}\" axis=\"0 -1 0\" range=\"{} {}\"/>",
@@ -240,12 +206,12 @@ fn write_leg(x: &mut String, spec: &RobotSpec, id: LegId, hip: [f64; 3], yaw: f6
         rf.lo,
         rf.hi
     );
-    let _ = writeln!(x, "{i}    <geom class=\"body\" type=\"capsule\" fromto=\"0 0 0 {lf} 0 0\" size=\"{}\" mass=\"{}\"/>", spec.femur.radius, spec.femur.mass);
     let _ = writeln!(
         x,
-        "{i}    <body name=\"{}\" pos=\"{lf} 0 0\">",
-        n(JointKind::Tibia)
+        "{i}    <geom class=\"body\" type=\"capsule\" fromto=\"0 0 0 {lf} 0 0\" size=\"{}\" mass=\"{}\"/>",
+        spec.femur.radius, spec.femur.mass
     );
+    let _ = writeln!(x, "{i}    <body name=\"{}\" pos=\"{lf} 0 0\">", n(JointKind::Tibia));
     let _ = writeln!(
         x,
         "{i}      <joint name=\"{}\" axis=\"0 -1 0\" range=\"{} {}\"/>",
@@ -265,29 +231,18 @@ fn write_leg(x: &mut String, spec: &RobotSpec, id: LegId, hip: [f64; 3], yaw: f6
         id.short(),
         spec.foot_radius
     );
-    let _ = writeln!(
-        x,
-        "{i}      <site name=\"{}_foot\" pos=\"{lt} 0 0\" size=\"0.005\"/>",
-        id.short()
-    );
+    let _ = writeln!(x, "{i}      <site name=\"{}_foot\" pos=\"{lt} 0 0\" size=\"0.005\"/>", id.short());
     let _ = writeln!(x, "{i}    </body>\n{i}  </body>\n{i}</body>");
 }
 
 fn joint_names() -> impl Iterator<Item = String> {
-    LegId::ALL.into_iter().flat_map(|l| {
-        JointKind::ALL
-            .into_iter()
-            .map(move |k| RobotSpec::joint_name(l, k))
-    })
+    LegId::ALL.into_iter().flat_map(|l| JointKind::ALL.into_iter().map(move |k| RobotSpec::joint_name(l, k)))
 }
 
 fn write_actuators(x: &mut String) {
     let _ = writeln!(x, "  <actuator>");
     for j in joint_names() {
-        let _ = writeln!(
-            x,
-            "    <position name=\"{j}\" joint=\"{j}\" inheritrange=\"1\"/>"
-        );
+        let _ = writeln!(x, "    <position name=\"{j}\" joint=\"{j}\" inheritrange=\"1\"/>");
     }
     let _ = writeln!(x, "  </actuator>");
 }
@@ -297,10 +252,7 @@ pub const IMU_SENSORS: [&str; 4] = ["imu_quat", "imu_gyro", "imu_acc", "imu_vel"
 
 fn write_sensors(x: &mut String) {
     let _ = writeln!(x, "  <sensor>");
-    let _ = writeln!(
-        x,
-        "    <framequat name=\"imu_quat\" objtype=\"site\" objname=\"imu\"/>"
-    );
+    let _ = writeln!(x, "    <framequat name=\"imu_quat\" objtype=\"site\" objname=\"imu\"/>");
     let _ = writeln!(x, "    <gyro name=\"imu_gyro\" site=\"imu\"/>");
     let _ = writeln!(x, "    <accelerometer name=\"imu_acc\" site=\"imu\"/>");
     let _ = writeln!(x, "    <velocimeter name=\"imu_vel\" site=\"imu\"/>");
@@ -314,12 +266,7 @@ fn write_sensors(x: &mut String) {
 }
 
 fn write_keyframe(x: &mut String, spec: &RobotSpec, q: &[f64; 18]) {
-    let join = |v: &[f64]| {
-        v.iter()
-            .map(|a| format!("{a:.6}"))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
+    let join = |v: &[f64]| v.iter().map(|a| format!("{a:.6}")).collect::<Vec<_>>().join(" ");
     let _ = writeln!(x, "  <keyframe>");
     let _ = writeln!(
         x,

@@ -117,7 +117,10 @@ pub struct Servo {
     pub kv: f64,
     /// Rotor inertia reflected through the gearbox [kg·m²] (joint `armature`).
     pub armature: f64,
-    /// Static joint friction [N·m] (joint `frictionloss`).
+    /// Static joint friction [N·m] (joint `frictionloss`). Default 0: it adds 18 friction
+    /// constraints per step (−18 % physics throughput, measured with
+    /// `cargo run --release -p hexapod-sim --example perf_probe`) while the back-EMF
+    /// damping already dominates the joint's passive behaviour.
     pub friction: f64,
 }
 
@@ -174,11 +177,7 @@ impl RobotSpec {
     /// below any effect on the dynamics.
     pub fn jethexa() -> Self {
         let d45 = std::f64::consts::FRAC_PI_4;
-        let mount = |id, x: f64, y: f64, yaw: f64| LegMount {
-            id,
-            hip: [x, y, 0.0],
-            rest_yaw: yaw,
-        };
+        let mount = |id, x: f64, y: f64, yaw: f64| LegMount { id, hip: [x, y, 0.0], rest_yaw: yaw };
         Self {
             legs: vec![
                 mount(LegId::LeftFront, 0.0936, 0.050805, d45),
@@ -190,21 +189,9 @@ impl RobotSpec {
             ],
             torso_half: [0.105, 0.065, 0.03],
             torso_mass: 1.369,
-            coxa: Link {
-                length: 0.04505,
-                mass: 0.0256,
-                radius: 0.012,
-            },
-            femur: Link {
-                length: 0.07703,
-                mass: 0.0881,
-                radius: 0.014,
-            },
-            tibia: Link {
-                length: 0.123,
-                mass: 0.0899,
-                radius: 0.010,
-            },
+            coxa: Link { length: 0.04505, mass: 0.0256, radius: 0.012 },
+            femur: Link { length: 0.07703, mass: 0.0881, radius: 0.014 },
+            tibia: Link { length: 0.123, mass: 0.0899, radius: 0.010 },
             foot_radius: 0.012,
             foot_friction: 1.0,
             ranges: [
@@ -218,7 +205,7 @@ impl RobotSpec {
                 kp: 20.0,
                 kv: 0.1,
                 armature: 0.002,
-                friction: 0.02,
+                friction: 0.0,
             },
             stance_radius: 0.12,
             stance_height: 0.10,

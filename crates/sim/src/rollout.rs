@@ -54,10 +54,7 @@ pub fn walk(sim: &mut Sim, gait: &TripodGait, seconds: f64) -> Result<WalkStats,
         let a = rpy(sim.torso_quat());
         rolls.push(a[0]);
         pitches.push(a[1]);
-        peak = sim
-            .joint_velocities()
-            .iter()
-            .fold(peak, |m, v| m.max(v.abs()));
+        peak = sim.joint_velocities().iter().fold(peak, |m, v| m.max(v.abs()));
         if sim.torso_touches_ground() || a[0].abs() > 0.8 || a[1].abs() > 0.8 || sim.diverged() {
             falls = 1;
             break;

@@ -29,15 +29,8 @@ pub struct StepResponse {
 
 /// Step joint `joint` of a fixed-base robot (legs in the neutral pose, in the air) by
 /// `step_rad` at t = 0 (a raw step, no ramp) and record the response over 0.5 s.
-pub fn step_response(
-    spec: &RobotSpec,
-    joint: usize,
-    step_rad: f64,
-) -> Result<StepResponse, SimError> {
-    let opts = PhysicsOptions {
-        fixed_base: true,
-        ..PhysicsOptions::default()
-    };
+pub fn step_response(spec: &RobotSpec, joint: usize, step_rad: f64) -> Result<StepResponse, SimError> {
+    let opts = PhysicsOptions { fixed_base: true, ..PhysicsOptions::default() };
     let mut sim = Sim::from_xml(&scene_xml(spec, &Ground::Plane, &opts)?)?;
     let q0 = neutral_pose(spec)?;
     sim.place([0.0; 3], 0.0, &q0);

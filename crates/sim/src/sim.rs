@@ -65,18 +65,8 @@ pub struct Sim {
     idx: Indices,
 }
 
-fn id(
-    model: &MjModel,
-    kind: MjtObjBase,
-    kname: &'static str,
-    name: &str,
-) -> Result<usize, SimError> {
-    model
-        .name_to_id(kind, name)
-        .ok_or_else(|| SimError::MissingName {
-            kind: kname,
-            name: name.to_string(),
-        })
+fn id(model: &MjModel, kind: MjtObjBase, kname: &'static str, name: &str) -> Result<usize, SimError> {
+    model.name_to_id(kind, name).ok_or_else(|| SimError::MissingName { kind: kname, name: name.to_string() })
 }
 
 fn resolve(model: &MjModel) -> Result<Indices, SimError> {
@@ -95,12 +85,7 @@ fn resolve(model: &MjModel) -> Result<Indices, SimError> {
     for (i, leg) in LegId::ALL.iter().enumerate() {
         foot_geoms[i] = id(model, mjOBJ_GEOM, "geom", &format!("{}_foot", leg.short()))?;
         for (k, kind) in JointKind::ALL.iter().enumerate() {
-            let j = id(
-                model,
-                mjOBJ_JOINT,
-                "joint",
-                &RobotSpec::joint_name(*leg, *kind),
-            )?;
+            let j = id(model, mjOBJ_JOINT, "joint", &RobotSpec::joint_name(*leg, *kind))?;
             joint_qpos[3 * i + k] = model.jnt_qposadr()[j] as usize;
             joint_dof[3 * i + k] = model.jnt_dofadr()[j] as usize;
         }
@@ -204,12 +189,7 @@ impl Sim {
 
     /// Sum of MuJoCo warning counters (bad qacc, instability, ...) since the last reset.
     pub fn warning_count(&self) -> i64 {
-        self.data
-            .ffi()
-            .warning
-            .iter()
-            .map(|w| w.number as i64)
-            .sum()
+        self.data.ffi().warning.iter().map(|w| w.number as i64).sum()
     }
 
     /// True when any position or velocity is non-finite or MuJoCo raised a warning.
@@ -239,30 +219,20 @@ impl Sim {
 
     /// Distance straight down from (x, y, z_from) to the ground geom, if it is hit.
     pub fn ray_down(&mut self, x: f64, y: f64, z_from: f64) -> Option<f64> {
-        let (geom, dist) =
-            self.data
-                .ray(&[x, y, z_from], &[0.0, 0.0, -1.0], None, true, None, None);
+        let (geom, dist) = self.data.ray(&[x, y, z_from], &[0.0, 0.0, -1.0], None, true, None, None);
         (geom == Some(self.idx.ground_geom)).then_some(dist)
     }
 
     /// Replace the height-field elevation (normalised to [0, 1]) in place.
     pub fn set_hfield(&mut self, data: &[f32]) -> Result<(), SimError> {
         let Some(h) = self.idx.hfield else {
-            return Err(SimError::MissingName {
-                kind: "hfield",
-                name: HFIELD_NAME.into(),
-            });
+            return Err(SimError::MissingName { kind: "hfield", name: HFIELD_NAME.into() });
         };
         let model = self.data.model();
-        let (adr, n) = (
-            model.hfield_adr()[h] as usize,
-            (model.hfield_nrow()[h] * model.hfield_ncol()[h]) as usize,
-        );
+        let (adr, n) =
+            (model.hfield_adr()[h] as usize, (model.hfield_nrow()[h] * model.hfield_ncol()[h]) as usize);
         if data.len() != n {
-            return Err(SimError::HFieldSize {
-                have: data.len(),
-                want: n,
-            });
+            return Err(SimError::HFieldSize { have: data.len(), want: n });
         }
         // SAFETY: only elevation values change; every size, count and address stays the same.
         let model = unsafe { self.data.model_mut() };

@@ -22,10 +22,7 @@ fn model_has_18_hinges_18_limited_actuators_and_real_mass() {
     assert_eq!(m.nu, 18);
     let fr = sim.model().actuator_forcerange();
     for (i, r) in fr.iter().enumerate() {
-        assert!(
-            r[0] >= -3.43 && r[1] <= 3.43 && r[1] > 3.0,
-            "actuator {i} forcerange {r:?}"
-        );
+        assert!(r[0] >= -3.43 && r[1] <= 3.43 && r[1] > 3.0, "actuator {i} forcerange {r:?}");
     }
     let mass: f64 = sim.model().body_mass().iter().sum();
     assert!((2.4..=2.8).contains(&mass), "total mass {mass}");
@@ -43,27 +40,15 @@ fn coxa_joints_sit_at_table_1() {
     let (spec, sim) = standing_sim();
     let m = sim.model();
     let torso = sim.torso_pos();
-    let table1 = [
-        [93.6, 50.805],
-        [0.0, 73.575],
-        [-93.6, 50.805],
-        [93.6, -50.805],
-        [0.0, -73.575],
-        [-93.6, -50.805],
-    ];
+    let table1 =
+        [[93.6, 50.805], [0.0, 73.575], [-93.6, 50.805], [93.6, -50.805], [0.0, -73.575], [-93.6, -50.805]];
     for (leg, want) in spec.legs.iter().zip(table1) {
         let name = format!("{}_coxa", leg.id.short());
-        let b = m
-            .name_to_id(mujoco_rs::mujoco_c::_mjtObjBase::mjOBJ_BODY, &name)
-            .expect("body");
+        let b = m.name_to_id(mujoco_rs::mujoco_c::_mjtObjBase::mjOBJ_BODY, &name).expect("body");
         let p = sim.data().xpos()[b];
         for k in 0..2 {
             let got_mm = (p[k] - torso[k]) * 1000.0;
-            assert!(
-                (got_mm - want[k]).abs() < 0.1,
-                "{name} axis {k}: {got_mm} mm vs {} mm",
-                want[k]
-            );
+            assert!((got_mm - want[k]).abs() < 0.1, "{name} axis {k}: {got_mm} mm vs {} mm", want[k]);
         }
     }
 }
@@ -77,10 +62,7 @@ fn every_foot_points_outward_along_its_rest_direction() {
     let torso = sim.torso_pos();
     for (i, leg) in spec.legs.iter().enumerate() {
         let name = format!("{}_foot", leg.id.short());
-        let s = sim
-            .model()
-            .name_to_id(mujoco_rs::mujoco_c::_mjtObjBase::mjOBJ_SITE, &name)
-            .expect("site");
+        let s = sim.model().name_to_id(mujoco_rs::mujoco_c::_mjtObjBase::mjOBJ_SITE, &name).expect("site");
         let f = sim.data().site_xpos()[s];
         let rel = [f[0] - torso[0] - leg.hip[0], f[1] - torso[1] - leg.hip[1]];
         let (sn, c) = leg.rest_yaw.sin_cos();
@@ -92,11 +74,7 @@ fn every_foot_points_outward_along_its_rest_direction() {
         let fk = foot_position(&spec, leg, [q[3 * i], q[3 * i + 1], q[3 * i + 2]]);
         for k in 0..3 {
             let got = f[k] - torso[k];
-            assert!(
-                (got - fk[k]).abs() < 1e-6,
-                "{name} FK axis {k}: mujoco {got} analytic {}",
-                fk[k]
-            );
+            assert!((got - fk[k]).abs() < 1e-6, "{name} FK axis {k}: mujoco {got} analytic {}", fk[k]);
         }
     }
 }

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Run every test of the workspace (fetches the pinned MuJoCo library first if missing).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+scripts/fetch-mujoco.sh
+cargo test --workspace --release "$@"
