@@ -289,8 +289,8 @@ mod tests {
         assert_eq!(m.x_of_col(0), -1.0);
         assert_eq!(m.y_of_row(0), -1.0);
         assert!((m.x_of_col(40) - 3.0).abs() < 1e-12);
-        assert!((m.get(0, 1) - (0.1 * (-0.9) + 0.2 * -1.0)).abs() < 1e-12);
-        assert!((m.get(1, 0) - (0.1 * -1.0 + 0.2 * -0.9)).abs() < 1e-12);
+        assert!((m.get(0, 1) - (-0.09 - 0.2)).abs() < 1e-12);
+        assert!((m.get(1, 0) - (-0.1 - 0.18)).abs() < 1e-12);
     }
 
     #[test]

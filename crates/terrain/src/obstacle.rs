@@ -48,11 +48,8 @@ impl PlacementCheck<'_> {
                     self.max_radius, self.blend
                 );
                 let x_fits = x >= grid.x_min_m + reach && x <= grid.x_max_m - reach;
-                let (field, range) = if x_fits {
-                    ("centre_y_m", self.centre_y)
-                } else {
-                    ("centre_x_m", self.centre_x)
-                };
+                let (field, range) =
+                    if x_fits { ("centre_y_m", self.centre_y) } else { ("centre_x_m", self.centre_x) };
                 return Err(TerrainError::param(&key(field), range, reason));
             }
         }

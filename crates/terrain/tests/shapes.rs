@@ -42,11 +42,16 @@ fn perlin_stays_within_amplitude_and_slope_limit() {
 #[test]
 fn obstacle_terrains_are_walkable_outside_the_obstacle() {
     for kind in [TerrainKind::Hill, TerrainKind::Pit] {
-        let spec = spec_with_overrides(kind, &["base.amplitude_m=0.05", "base.max_slope_deg=12"]).expect("valid");
+        let spec =
+            spec_with_overrides(kind, &["base.amplitude_m=0.05", "base.max_slope_deg=12"]).expect("valid");
         for seed in SEEDS {
             let t = spec.generate(seed).expect("generates");
             let stats = t.stats();
-            assert!(stats.max_walkable_slope_deg <= 12.0, "{kind} seed {seed}: {}", stats.max_walkable_slope_deg);
+            assert!(
+                stats.max_walkable_slope_deg <= 12.0,
+                "{kind} seed {seed}: {}",
+                stats.max_walkable_slope_deg
+            );
             assert!(stats.max_slope_deg > 30.0, "{kind} seed {seed}: obstacle too gentle");
             // The spawn stays level and clear.
             assert_eq!(t.heightmap.height_at(0.0, 0.0), 0.0);
@@ -63,8 +68,13 @@ fn obstacles_are_drawn_inside_their_ranges() {
     for seed in 0..40 {
         let t = TerrainSpec::Hill(hill.clone()).generate(seed).expect("hill");
         let h = t.hill().expect("has a hill");
-        assert!(in_range(h.centre_m[0], hill.hill.centre_x_m) && in_range(h.centre_m[1], hill.hill.centre_y_m));
-        assert!(in_range(h.height_m, hill.hill.height_m) && in_range(h.flank_slope_deg, hill.hill.flank_slope_deg));
+        assert!(
+            in_range(h.centre_m[0], hill.hill.centre_x_m) && in_range(h.centre_m[1], hill.hill.centre_y_m)
+        );
+        assert!(
+            in_range(h.height_m, hill.hill.height_m)
+                && in_range(h.flank_slope_deg, hill.hill.flank_slope_deg)
+        );
         assert!(h.height_m >= 0.15 && h.flank_slope_deg >= 30.0, "default must be impassable");
         assert!(h.centre_m[0].hypot(h.centre_m[1]) - h.base_radius_m >= 0.35);
         xs.push(h.centre_m[0]);
@@ -74,7 +84,8 @@ fn obstacles_are_drawn_inside_their_ranges() {
         assert!(in_range(p.depth_m, pit.pit.depth_m) && in_range(p.rim_radius_m, pit.pit.rim_radius_m));
         assert!(p.centre_m[0].hypot(p.centre_m[1]) - p.rim_radius_m >= 0.35);
     }
-    let spread = |v: &[f64]| v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
+    let spread =
+        |v: &[f64]| v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
     assert!(spread(&xs) > 0.3 && spread(&ys) > 0.3, "positions barely vary: {xs:?} {ys:?}");
 }
 
