@@ -209,3 +209,25 @@ impl TwinCritic {
         }
     }
 }
+
+impl crate::checkpoint::Checkpoint for TwinCritic {
+    fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
+        for (i, q) in self.q.iter().enumerate() {
+            w.network(&format!("qf{}", i + 1), &q.net);
+            w.network(&format!("qf{}_target", i + 1), &q.target);
+            w.adam(&format!("qf{}_adam", i + 1), &q.opt);
+        }
+    }
+
+    fn load(
+        &mut self,
+        r: &crate::checkpoint::TensorReader<'_>,
+    ) -> Result<(), crate::checkpoint::CheckpointError> {
+        for (i, q) in self.q.iter_mut().enumerate() {
+            r.network(&format!("qf{}", i + 1), &mut q.net)?;
+            r.network(&format!("qf{}_target", i + 1), &mut q.target)?;
+            r.adam(&format!("qf{}_adam", i + 1), &mut q.opt)?;
+        }
+        Ok(())
+    }
+}

@@ -7,6 +7,7 @@
 //! with a hook receiving episode ends and per-update losses.
 
 pub mod bench;
+pub mod checkpoint;
 pub mod critic;
 pub mod env;
 pub mod nets;
@@ -17,6 +18,7 @@ pub mod sac;
 pub mod td3;
 
 pub use bench::{bench_learner, LearnerBench};
+pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use nets::{ActorArch, BranchConfig};
 pub use offpolicy::{

@@ -211,3 +211,19 @@ pub fn evaluate<E: VecEnv>(
     let mean_return = returns.iter().sum::<f32>() / returns.len().max(1) as f32;
     Ok(EvalResult { mean_return, returns })
 }
+
+impl crate::checkpoint::Checkpoint for OffPolicyTrainer {
+    /// Counters only; pass `&trainer.replay` as another part to keep the replay buffer.
+    fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
+        w.u64("trainer.counters", &[self.env_steps, self.updates]);
+    }
+
+    fn load(
+        &mut self,
+        r: &crate::checkpoint::TensorReader<'_>,
+    ) -> Result<(), crate::checkpoint::CheckpointError> {
+        let c = r.u64("trainer.counters", 2)?;
+        (self.env_steps, self.updates) = (c[0], c[1]);
+        Ok(())
+    }
+}

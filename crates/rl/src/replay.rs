@@ -117,3 +117,39 @@ impl ReplayBuffer {
         }
     }
 }
+
+impl crate::checkpoint::Checkpoint for ReplayBuffer {
+    fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
+        let (c, o, a) = (self.capacity, self.obs_dim, self.act_dim);
+        w.u64("replay.state", &[c as u64, o as u64, a as u64, self.pos as u64, self.len as u64]);
+        w.f32("replay.obs", vec![c, o], &self.obs);
+        w.f32("replay.act", vec![c, a], &self.act);
+        w.f32("replay.rew", vec![c], &self.rew);
+        w.f32("replay.next_obs", vec![c, o], &self.next_obs);
+        w.f32("replay.terminated", vec![c], &self.terminated);
+        w.f32("replay.truncated", vec![c], &self.truncated);
+    }
+
+    fn load(
+        &mut self,
+        r: &crate::checkpoint::TensorReader<'_>,
+    ) -> Result<(), crate::checkpoint::CheckpointError> {
+        let (c, o, a) = (self.capacity, self.obs_dim, self.act_dim);
+        let st = r.u64("replay.state", 5)?;
+        if st[..3] != [c as u64, o as u64, a as u64] || st[3] >= c as u64 || st[4] > c as u64 {
+            return Err(crate::checkpoint::CheckpointError::Mismatch {
+                name: "replay.state".into(),
+                expected: format!("capacity {c}, obs {o}, act {a}"),
+                found: format!("{st:?}"),
+            });
+        }
+        r.f32("replay.obs", &[c, o], &mut self.obs)?;
+        r.f32("replay.act", &[c, a], &mut self.act)?;
+        r.f32("replay.rew", &[c], &mut self.rew)?;
+        r.f32("replay.next_obs", &[c, o], &mut self.next_obs)?;
+        r.f32("replay.terminated", &[c], &mut self.terminated)?;
+        r.f32("replay.truncated", &[c], &mut self.truncated)?;
+        (self.pos, self.len) = (st[3] as usize, st[4] as usize);
+        Ok(())
+    }
+}

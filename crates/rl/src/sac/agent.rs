@@ -7,6 +7,7 @@
 
 use super::config::SacConfig;
 use super::update::{actor_objective, alpha_loss, soft_q_target};
+use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::critic::{ActorQ, CriticLosses, TwinCritic};
 use crate::offpolicy::{OffPolicyAgent, Policy};
 use crate::replay::Batch;
@@ -241,5 +242,30 @@ impl OffPolicyAgent for Sac {
 impl Policy for Sac {
     fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
         self.act(obs, n, true, out);
+    }
+}
+
+impl Checkpoint for Sac {
+    fn save(&self, w: &mut TensorWriter) {
+        w.network("actor", &self.actor);
+        w.adam("actor_adam", &self.actor_opt);
+        self.critics.save(w);
+        w.f32("log_alpha", vec![1], &[self.log_alpha]);
+        w.adam("alpha_adam", &self.alpha_opt);
+        w.u64("sac.updates", &[self.updates]);
+        w.rng("sac.rng", &self.rng);
+    }
+
+    fn load(&mut self, r: &TensorReader<'_>) -> Result<(), CheckpointError> {
+        r.network("actor", &mut self.actor)?;
+        r.adam("actor_adam", &mut self.actor_opt)?;
+        self.critics.load(r)?;
+        let mut la = [0.0];
+        r.f32("log_alpha", &[1], &mut la)?;
+        self.log_alpha = la[0];
+        r.adam("alpha_adam", &mut self.alpha_opt)?;
+        self.updates = r.u64("sac.updates", 1)?[0];
+        self.rng = r.rng("sac.rng")?;
+        Ok(())
     }
 }

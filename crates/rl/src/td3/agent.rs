@@ -1,5 +1,6 @@
 //! The TD3 learner.
 
+use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::critic::{td_target, ActorQ, CriticLosses, TwinCritic};
 use crate::nets::{paper_critic_hidden, ActorArch};
 use crate::offpolicy::{OffPolicyAgent, Policy, ReplayConfig};
@@ -206,5 +207,26 @@ impl OffPolicyAgent for Td3 {
 impl Policy for Td3 {
     fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
         self.act(obs, n, false, out);
+    }
+}
+
+impl Checkpoint for Td3 {
+    fn save(&self, w: &mut TensorWriter) {
+        w.network("actor", &self.actor);
+        w.network("actor_target", &self.actor_target);
+        w.adam("actor_adam", &self.actor_opt);
+        self.critics.save(w);
+        w.u64("td3.updates", &[self.updates]);
+        w.rng("td3.rng", &self.rng);
+    }
+
+    fn load(&mut self, r: &TensorReader<'_>) -> Result<(), CheckpointError> {
+        r.network("actor", &mut self.actor)?;
+        r.network("actor_target", &mut self.actor_target)?;
+        r.adam("actor_adam", &mut self.actor_opt)?;
+        self.critics.load(r)?;
+        self.updates = r.u64("td3.updates", 1)?[0];
+        self.rng = r.rng("td3.rng")?;
+        Ok(())
     }
 }
