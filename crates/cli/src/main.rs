@@ -4,6 +4,7 @@ mod cmd_bench_timestep;
 mod cmd_demo;
 mod cmd_gait;
 mod cmd_model;
+mod cmd_terrain;
 mod fsutil;
 mod overrides;
 
@@ -38,6 +39,21 @@ enum Command {
     Bench {
         #[command(subcommand)]
         what: BenchCmd,
+    },
+    /// Generate a terrain height map: PNG, scale sidecar, preview; stats as JSON on stdout.
+    Terrain {
+        /// perlin, hill, pit or flat.
+        #[arg(long)]
+        kind: String,
+        /// Random seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Output PNG path (`map.json` and `map.preview.png` go beside it).
+        #[arg(long)]
+        out: PathBuf,
+        /// Override a parameter, e.g. --set pit.depth_m=0.2 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
     },
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
@@ -105,6 +121,9 @@ fn run(cli: Cli) -> Result<()> {
         Command::Model { action: ModelCmd::Info { .. } } => print_json(&cmd_model::info()?),
         Command::Model { action: ModelCmd::Servo { step, .. } } => print_json(&cmd_model::servo(step)?),
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
+        Command::Terrain { kind, seed, out, sets } => {
+            print_json(&cmd_terrain::run(&kind, seed, &out, &sets)?)
+        }
         Command::Demo { out } => cmd_demo::run(&out),
         Command::Gait { terrain, seconds, preset, sets, .. } => {
             if terrain != "flat" {

@@ -10,9 +10,26 @@ fn main() {
         ("base", base.clone()),
         ("nofrictionloss", base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"")),
         ("noleglegs", base.replace("conaffinity=\"3\"", "conaffinity=\"1\"")),
-        ("both", base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"").replace("conaffinity=\"3\"", "conaffinity=\"1\"")),
-        ("both+elliptic", base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"").replace("conaffinity=\"3\"", "conaffinity=\"1\"").replace("cone=\"pyramidal\"", "cone=\"elliptic\"")),
-        ("both+nofemur", base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"").replace("conaffinity=\"3\"", "conaffinity=\"1\"").replace("<default class=\"body\"><geom contype=\"4\"", "<default class=\"body\"><geom contype=\"0\"")),
+        (
+            "both",
+            base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"")
+                .replace("conaffinity=\"3\"", "conaffinity=\"1\""),
+        ),
+        (
+            "both+elliptic",
+            base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"")
+                .replace("conaffinity=\"3\"", "conaffinity=\"1\"")
+                .replace("cone=\"pyramidal\"", "cone=\"elliptic\""),
+        ),
+        (
+            "both+nofemur",
+            base.replace("frictionloss=\"0.02\"", "frictionloss=\"0\"")
+                .replace("conaffinity=\"3\"", "conaffinity=\"1\"")
+                .replace(
+                    "<default class=\"body\"><geom contype=\"4\"",
+                    "<default class=\"body\"><geom contype=\"0\"",
+                ),
+        ),
     ];
     for (name, xml) in variants {
         let mut sim = Sim::from_xml(&xml).unwrap();
@@ -21,6 +38,11 @@ fn main() {
         let t = std::time::Instant::now();
         let s = hexapod_sim::rollout::walk(&mut sim, &g, 10.0).unwrap();
         let w = t.elapsed().as_secs_f64();
-        println!("{name}: {:.0} steps/s speed {:.3} ncon {}", 5000.0 / w, s.mean_speed_mps, sim.data().ffi().ncon);
+        println!(
+            "{name}: {:.0} steps/s speed {:.3} ncon {}",
+            5000.0 / w,
+            s.mean_speed_mps,
+            sim.data().ffi().ncon
+        );
     }
 }

@@ -9,6 +9,7 @@ pub mod kinematics;
 pub mod mjcf;
 pub mod robot;
 pub mod rollout;
+pub mod scene;
 pub mod servo_response;
 pub mod sim;
 

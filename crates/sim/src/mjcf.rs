@@ -123,9 +123,13 @@ fn write_assets(x: &mut String, ground: &Ground) {
             "    <hfield name=\"{HFIELD_NAME}\" nrow=\"{}\" ncol=\"{}\" size=\"{} {} {} {}\" elevation=\"",
             h.nrow, h.ncol, h.size[0], h.size[1], h.size[2], h.size[3]
         );
-        for (i, v) in h.data.iter().enumerate() {
-            let sep = if i == 0 { "" } else { " " };
-            let _ = write!(x, "{sep}{v}");
+        // MJCF's `elevation` lists rows top (+y) first, like an image; MuJoCo flips them
+        // into `hfield_data` (row 0 at −y). Measured: writing rows in data order mirrors y.
+        for (k, row) in h.data.chunks(h.ncol.max(1)).rev().enumerate() {
+            for (i, v) in row.iter().enumerate() {
+                let sep = if k == 0 && i == 0 { "" } else { " " };
+                let _ = write!(x, "{sep}{v}");
+            }
         }
         let _ = writeln!(x, "\"/>");
     }
