@@ -108,11 +108,23 @@ impl QNet {
     }
 
     /// One Adam step on `J_Q` for targets `y`; returns the loss and mean Q.
-    fn fit(&mut self, sa: &[f32], y: &[f32], q: &mut [f32]) -> (f32, f32) {
+    /// `J_Q` on `sa` for targets `y` and its parameter gradient into `self.grads`.
+    pub(crate) fn loss_grad(&mut self, sa: &[f32], y: &[f32], q: &mut [f32]) -> f32 {
         let n = y.len();
         self.forward(sa, n, false, q);
         let loss = critic_loss(&q[..n], y, &mut self.net.output_grad_mut(&mut self.cache)[..n]);
         self.net.backward(sa, n, &mut self.cache, Some(&mut self.grads), None);
+        loss
+    }
+
+    /// Gradient of the last [`QNet::loss_grad`].
+    pub fn grads(&self) -> &[f32] {
+        &self.grads
+    }
+
+    fn fit(&mut self, sa: &[f32], y: &[f32], q: &mut [f32]) -> (f32, f32) {
+        let n = y.len();
+        let loss = self.loss_grad(sa, y, q);
         self.opt.step(&mut self.net.params, &self.grads);
         (loss, q[..n].iter().sum::<f32>() / n as f32)
     }
@@ -160,6 +172,12 @@ impl TwinCritic {
         let [q1, q2] = &mut self.q;
         let [o1, o2] = &mut self.q_out;
         par(|| q1.forward(sa, n, target, o1), || q2.forward(sa, n, target, o2));
+    }
+
+    /// `J_Q(θ_i)` on the current inputs and its gradient (see [`QNet::grads`]), no step.
+    pub fn loss_grad(&mut self, i: usize, y: &[f32]) -> f32 {
+        let n = y.len();
+        self.q[i].loss_grad(&self.sa, y, &mut self.q_out[i][..n])
     }
 
     /// One Adam step of both critics towards `y` on the current inputs (eq. 4).

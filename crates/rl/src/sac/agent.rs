@@ -69,7 +69,7 @@ pub struct Sac {
     obs_dim: usize,
     act_dim: usize,
     actor_cache: NetCache,
-    actor_grads: Vec<f32>,
+    pub(crate) actor_grads: Vec<f32>,
     act_cache: NetCache,
     s: Scratch,
     threads: Threads,
@@ -127,10 +127,12 @@ impl Sac {
     }
 
     /// Actor forward on `obs` (batch cache) and reparameterised sample into `s.act`, `s.logp`.
-    fn sample_actions(&mut self, obs: &[f32], n: usize) {
+    fn sample_actions(&mut self, obs: &[f32], n: usize, resample: bool) {
         let a = self.act_dim;
-        for e in &mut self.s.eps[..n * a] {
-            *e = StandardNormal.sample(&mut self.rng);
+        if resample {
+            for e in &mut self.s.eps[..n * a] {
+                *e = StandardNormal.sample(&mut self.rng);
+            }
         }
         let head = self.actor.forward(obs, n, &mut self.actor_cache);
         for i in 0..n {
@@ -143,7 +145,7 @@ impl Sac {
     /// ŷ for the batch into `s.y` (eq. 5).
     fn compute_targets(&mut self, b: &Batch) {
         let (n, alpha) = (b.n, self.alpha());
-        self.sample_actions(&b.next_obs, n);
+        self.sample_actions(&b.next_obs, n, true);
         self.critics.set_inputs(&b.next_obs, &self.s.act, n);
         self.critics.target_min(n, &mut self.s.min_q);
         for i in 0..n {
@@ -154,8 +156,16 @@ impl Sac {
 
     /// Actor step (eq. 9–10); returns (actor objective, mean log π).
     fn actor_step(&mut self, obs: &[f32], n: usize) -> (f32, f32) {
+        let r = self.actor_loss_grad(obs, n, true);
+        self.actor_opt.step(&mut self.actor.params, &self.actor_grads);
+        r
+    }
+
+    /// Actor objective `mean(α log π − min Q)` and its gradient w.r.t. φ into `actor_grads`
+    /// (eq. 10); `resample = false` reuses the previous noise ε (finite-difference tests).
+    pub(crate) fn actor_loss_grad(&mut self, obs: &[f32], n: usize, resample: bool) -> (f32, f32) {
         let (a, alpha) = (self.act_dim, self.alpha());
-        self.sample_actions(obs, n);
+        self.sample_actions(obs, n, resample);
         self.critics.set_inputs(obs, &self.s.act, n);
         // ∂L/∂a = −(1/n)·∂min Q/∂a ; ∂L/∂log π = α/n.
         let mean_q = self.critics.action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
@@ -168,7 +178,6 @@ impl Sac {
             backward_row(&head[r2.clone()], eps, act, da, gp, &mut d_head[r2]);
         }
         self.actor.backward(obs, n, &mut self.actor_cache, Some(&mut self.actor_grads), None);
-        self.actor_opt.step(&mut self.actor.params, &self.actor_grads);
         (actor_objective(alpha, mean_logp, mean_q), mean_logp)
     }
 

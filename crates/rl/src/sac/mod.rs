@@ -6,3 +6,6 @@ pub mod update;
 
 pub use agent::{Sac, SacLosses};
 pub use config::SacConfig;
+
+#[cfg(test)]
+mod tests;
