@@ -1,1 +1,17 @@
-//! x
+//! The paper's figures, each written as PNG and SVG: training curves (Fig. 8), time series (Figs. 9–12) and
+//! terrain maps with the path over them (Figs. 13–15).
+
+mod contour;
+mod heightgrid;
+mod curves;
+mod render;
+mod style;
+mod terrain;
+mod timeseries;
+
+pub use contour::{contour_segments, nice_levels};
+pub use curves::{band, AlgoCurves, BandPoint, SeedCurve, TrainingCurves};
+pub use render::{render, Figure};
+pub use heightgrid::{DisplayGrid, HeightGrid};
+pub use terrain::{LabelledPath, TerrainMap};
+pub use timeseries::{Quantity, Series, TimeSeries};

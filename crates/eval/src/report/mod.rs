@@ -1,0 +1,9 @@
+//! The report: every figure there is data for, and `report.md` with our numbers next to the paper's.
+
+mod inputs;
+mod markdown;
+mod write;
+
+pub use inputs::{EvalRun, ReportInputs};
+pub use markdown::{comparison_table, fmt_num, full_table, report_markdown};
+pub use write::write_report;
