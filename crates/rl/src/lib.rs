@@ -11,8 +11,10 @@ pub mod checkpoint;
 pub mod critic;
 pub mod env;
 pub mod nets;
+pub mod normalize;
 pub mod offpolicy;
 pub mod pendulum;
+pub mod ppo;
 pub mod replay;
 pub mod sac;
 pub mod td3;
@@ -21,10 +23,12 @@ pub use bench::{bench_learner, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use nets::{ActorArch, BranchConfig};
+pub use normalize::RunningNorm;
 pub use offpolicy::{
     evaluate, EvalResult, OffPolicyAgent, OffPolicyTrainer, Policy, ReplayConfig, TrainEvent,
 };
 pub use pendulum::Pendulum;
+pub use ppo::{Ppo, PpoConfig, PpoLosses, PpoTrainer};
 pub use replay::{Batch, ReplayBuffer};
 pub use sac::{Sac, SacConfig, SacLosses};
 pub use td3::{Td3, Td3Config, Td3Losses};
