@@ -20,6 +20,27 @@ pub fn world_to_body(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
     [v[0] + 2.0 * c2[0], v[1] + 2.0 * c2[1], v[2] + 2.0 * c2[2]]
 }
 
+/// Hamilton product a ⊗ b of (w, x, y, z) quaternions.
+pub fn quat_mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+/// The rotation `q` relative to a start heading `yaw0`: R_z(yaw0)⁻¹ ⊗ q.
+pub fn relative_to_heading(q: [f64; 4], yaw0: f64) -> [f64; 4] {
+    let (s, c) = (0.5 * yaw0).sin_cos();
+    quat_mul([c, 0.0, 0.0, -s], q)
+}
+
+/// Rotate body vector `v` into the world by quaternion `q`.
+pub fn body_to_world(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+    world_to_body([q[0], -q[1], -q[2], -q[3]], v)
+}
+
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
@@ -49,6 +70,15 @@ mod tests {
         assert!((p[1] - h).abs() < 1e-12 && p[0].abs() < 1e-12);
         let y = rpy([c, 0.0, 0.0, s]);
         assert!((y[2] - h).abs() < 1e-12);
+    }
+
+    #[test]
+    fn relative_heading_removes_start_yaw() {
+        let (s, c) = (0.5f64 * 1.2).sin_cos();
+        let r = relative_to_heading([c, 0.0, 0.0, s], 1.2);
+        assert!((r[0] - 1.0).abs() < 1e-12 && r[3].abs() < 1e-12);
+        let v = body_to_world([c, 0.0, 0.0, s], world_to_body([c, 0.0, 0.0, s], [0.3, -0.2, 0.1]));
+        assert!((v[0] - 0.3).abs() < 1e-12 && (v[1] + 0.2).abs() < 1e-12);
     }
 
     #[test]

@@ -1,0 +1,190 @@
+//! Environment configuration: typed, documented with units and defaults, never mutated after
+//! loading. Derived runtime values (frame skip, neutral pose, ...) live in the env itself.
+
+use hexapod_terrain::TerrainSpec;
+use serde::{Deserialize, Serialize};
+
+use crate::reward::RewardWeights;
+use crate::task::TaskKind;
+
+/// Which velocity v enters the speed reward (eq. 15).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VelocityMode {
+    /// Torso velocity along the heading at the start of the episode (default): the robot
+    /// must make progress in its commanded direction; going around an obstacle diagonally
+    /// keeps the forward component, a detour costs speed.
+    Forward,
+    /// Horizontal speed |v_xy| in any direction (a hexapod can side-step around a pit).
+    Horizontal,
+}
+
+/// Observation options (layout in [`crate::obs`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ObsConfig {
+    /// Append the previous action (18). Default false (eq. 12 has none).
+    pub prev_action: bool,
+    /// Append the commanded speed v_tar [m/s] (1). Default false.
+    pub command: bool,
+    /// Prepend the torso's absolute world position (3), as the paper's public code did. Breaks
+    /// blindness to place: for comparison only. Default false.
+    pub paper_position: bool,
+    /// Scale on the gyro's angular velocity [1/(rad/s)]. Default 0.25.
+    pub ang_vel_scale: f64,
+    /// Scale on joint velocities [1/(rad/s)]. Default 0.1 (5.8 rad/s → 0.58).
+    pub joint_vel_scale: f64,
+    /// Gaussian sensor noise, standard deviation per group, in the group's own units before
+    /// scaling. All 0 by default.
+    pub noise: NoiseConfig,
+}
+
+impl Default for ObsConfig {
+    fn default() -> Self {
+        Self {
+            prev_action: false,
+            command: false,
+            paper_position: false,
+            ang_vel_scale: 0.25,
+            joint_vel_scale: 0.1,
+            noise: NoiseConfig::default(),
+        }
+    }
+}
+
+/// Sensor noise standard deviations (0 = off).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct NoiseConfig {
+    /// On each quaternion component (renormalised after) [-].
+    pub orientation: f64,
+    /// On the body-frame linear velocity [m/s].
+    pub lin_vel: f64,
+    /// On the gyro [rad/s].
+    pub ang_vel: f64,
+    /// On the joint angles [rad].
+    pub joint_pos: f64,
+    /// On the joint velocities [rad/s].
+    pub joint_vel: f64,
+}
+
+/// Action mapping (eq. 13): target = neutral + a·scale, clipped to the joint range.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ActionConfig {
+    /// Half-range of the coxa target around neutral [rad]. Default 0.6 (as the paper's code).
+    pub coxa_scale: f64,
+    /// Half-range of the femur target around neutral [rad]. Default 0.7.
+    pub femur_scale: f64,
+    /// Half-range of the tibia target around neutral [rad]. Default 0.7.
+    pub tibia_scale: f64,
+}
+
+impl Default for ActionConfig {
+    fn default() -> Self {
+        Self { coxa_scale: 0.6, femur_scale: 0.7, tibia_scale: 0.7 }
+    }
+}
+
+/// When an episode ends as `terminated`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TerminationConfig {
+    /// Fall when the torso origin is less than this above the ground below it [m]. Default 0.05.
+    pub min_height: f64,
+    /// Fall when |roll| or |pitch| exceeds this [rad]. Default 0.8 (46°).
+    pub max_tilt: f64,
+    /// Fall when the torso touches the ground. Default true.
+    pub torso_contact: bool,
+}
+
+impl Default for TerminationConfig {
+    fn default() -> Self {
+        Self { min_height: 0.05, max_tilt: 0.8, torso_contact: true }
+    }
+}
+
+/// Everything that defines the MDP.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EnvConfig {
+    /// The task. Default walk.
+    pub task: TaskKind,
+    /// Terrain generator; `None` → the task's default (walk: perlin, avoid-pit: pit on perlin,
+    /// avoid-slope: hill on perlin).
+    pub terrain: Option<TerrainSpec>,
+    /// Target speed v_tar [m/s]. Default 0.4 (paper).
+    pub v_target: f64,
+    /// Velocity entering eq. 15. Default forward.
+    pub velocity: VelocityMode,
+    /// Control rate [Hz]. Default 50 (the stock robot's loop).
+    pub control_hz: f64,
+    /// Episode length [s]; `truncated` after it. Default 10 (500 control steps).
+    pub episode_seconds: f64,
+    /// Neutral-pose settling before the first observation [control steps]. Default 10.
+    pub settle_steps: usize,
+    /// Random spawn yaw, uniform in ±this [rad]. Default 0 (heading +x, towards the obstacle).
+    pub spawn_yaw: f64,
+    /// Spawn position (x, y) [m]. Default (0, 0), where the terrain generators keep the
+    /// ground level and put obstacles ahead.
+    pub spawn_xy: [f64; 2],
+    /// Reward weights.
+    pub reward: RewardWeights,
+    /// Observation options.
+    pub obs: ObsConfig,
+    /// Action mapping.
+    pub action: ActionConfig,
+    /// Termination.
+    pub termination: TerminationConfig,
+}
+
+impl Default for EnvConfig {
+    fn default() -> Self {
+        Self {
+            task: TaskKind::Walk,
+            terrain: None,
+            v_target: 0.4,
+            velocity: VelocityMode::Forward,
+            control_hz: 50.0,
+            episode_seconds: 10.0,
+            settle_steps: 10,
+            spawn_yaw: 0.0,
+            spawn_xy: [0.0, 0.0],
+            reward: RewardWeights::default(),
+            obs: ObsConfig::default(),
+            action: ActionConfig::default(),
+            termination: TerminationConfig::default(),
+        }
+    }
+}
+
+impl EnvConfig {
+    /// Check every numeric field's range; the error names the field.
+    pub fn validate(&self) -> Result<(), crate::EnvError> {
+        let n = &self.obs.noise;
+        let checks = [
+            ("v_target", self.v_target, 0.0, 2.0),
+            ("control_hz", self.control_hz, 1.0, 500.0),
+            ("episode_seconds", self.episode_seconds, 0.02, 3600.0),
+            ("spawn_yaw", self.spawn_yaw, 0.0, std::f64::consts::PI),
+            ("obs.ang_vel_scale", self.obs.ang_vel_scale, 0.0, 100.0),
+            ("obs.joint_vel_scale", self.obs.joint_vel_scale, 0.0, 100.0),
+            ("obs.noise.orientation", n.orientation, 0.0, 1.0),
+            ("obs.noise.lin_vel", n.lin_vel, 0.0, 10.0),
+            ("obs.noise.ang_vel", n.ang_vel, 0.0, 10.0),
+            ("obs.noise.joint_pos", n.joint_pos, 0.0, 1.0),
+            ("obs.noise.joint_vel", n.joint_vel, 0.0, 10.0),
+            ("action.coxa_scale", self.action.coxa_scale, 0.0, 2.0),
+            ("action.femur_scale", self.action.femur_scale, 0.0, 2.0),
+            ("action.tibia_scale", self.action.tibia_scale, 0.0, 2.0),
+            ("termination.min_height", self.termination.min_height, 0.0, 0.2),
+            ("termination.max_tilt", self.termination.max_tilt, 0.05, 3.2),
+        ];
+        for (field, v, lo, hi) in checks {
+            if !(lo..=hi).contains(&v) {
+                return Err(crate::EnvError::Config { field, value: v, lo, hi });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,320 @@
+//! One JetHexa environment: reset on a freshly drawn terrain, step at the control rate.
+
+use hexapod_sim::attitude::{body_to_world, relative_to_heading, rpy};
+use hexapod_sim::kinematics::neutral_pose;
+use hexapod_sim::mjcf::PhysicsOptions;
+use hexapod_sim::robot::RobotSpec;
+use hexapod_sim::scene::{build, hfield_ground, spawn};
+use hexapod_sim::Sim;
+use hexapod_terrain::{Terrain, TerrainSpec};
+use rand::{Rng, RngCore, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::Serialize;
+
+use crate::action::ActionMap;
+use crate::config::{EnvConfig, VelocityMode};
+use crate::obs::{write_obs, ObsLayout, Proprio};
+use crate::reward::{compute, RewardInputs, RewardTerms};
+use crate::task::HFIELD_RANGE;
+use crate::EnvError;
+
+/// What one step measured (for logging and evaluation; never observed by the policy).
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct StepInfo {
+    /// Every reward term, raw and weighted.
+    pub terms: RewardTerms,
+    /// Time since the episode started [s].
+    pub t: f64,
+    /// Torso velocity along the start heading [m/s].
+    pub forward_speed: f64,
+    /// Torso world position [m].
+    pub pos: [f64; 3],
+    /// Torso roll, pitch, yaw [rad].
+    pub rpy: [f64; 3],
+    /// Terrain height under the torso [m].
+    pub ground_z: f64,
+    /// Torso vertical acceleration in the world [m/s²] (accelerometer, gravity removed).
+    pub vert_acc: f64,
+    /// Foot world (x, y) [m], leg order.
+    pub feet_xy: [[f64; 2]; 6],
+    /// Joint angles [rad].
+    pub joints: [f64; 18],
+    /// The robot fell (height, tilt or torso contact).
+    pub fell: bool,
+    /// The physics diverged (MuJoCo warning or non-finite state).
+    pub diverged: bool,
+}
+
+/// Result of a step whose observation went into a caller's buffer.
+#[derive(Debug, Clone, Copy)]
+pub struct StepResult {
+    /// Reward (the sum of `info.terms`' weighted terms).
+    pub reward: f64,
+    /// Terminal state: fall or divergence (no bootstrap).
+    pub terminated: bool,
+    /// Time limit reached (bootstrap).
+    pub truncated: bool,
+    /// Measurements.
+    pub info: StepInfo,
+}
+
+/// Gymnasium-style step result with an owned observation.
+#[derive(Debug, Clone)]
+pub struct Step {
+    /// Observation after the step.
+    pub obs: Vec<f32>,
+    /// Reward.
+    pub reward: f64,
+    /// Terminal state.
+    pub terminated: bool,
+    /// Time limit reached.
+    pub truncated: bool,
+    /// Measurements.
+    pub info: StepInfo,
+}
+
+#[derive(Debug, Clone)]
+struct Episode {
+    step: usize,
+    yaw0: f64,
+    prev_action: [f32; 18],
+    prev_targets: [f64; 18],
+    rng: ChaCha8Rng,
+}
+
+/// One environment.
+pub struct HexapodEnv {
+    spec: RobotSpec,
+    cfg: EnvConfig,
+    layout: ObsLayout,
+    amap: ActionMap,
+    sim: Sim,
+    terrain_spec: TerrainSpec,
+    terrain: Terrain,
+    w_obstacle: f64,
+    substeps: usize,
+    max_steps: usize,
+    episode: Option<Episode>,
+}
+
+impl HexapodEnv {
+    /// Build the environment (compiles one MuJoCo model; later terrains are swapped in place).
+    pub fn new(cfg: EnvConfig) -> Result<Self, EnvError> {
+        cfg.validate()?;
+        let spec = RobotSpec::jethexa();
+        let terrain_spec = cfg.terrain.clone().unwrap_or_else(|| cfg.task.default_terrain());
+        let terrain = terrain_spec.generate(0)?;
+        let (lo, elev, base) = HFIELD_RANGE;
+        let hf = terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
+        let sim = build(&spec, &hfield_ground(&hf), &PhysicsOptions::default())?;
+        let neutral = neutral_pose(&spec).map_err(hexapod_sim::SimError::from)?;
+        let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
+        Ok(Self {
+            layout: ObsLayout::new(&cfg.obs),
+            amap: ActionMap::new(&spec, neutral, &cfg.action),
+            w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
+            max_steps: (cfg.episode_seconds * cfg.control_hz).round() as usize,
+            spec,
+            cfg,
+            sim,
+            terrain_spec,
+            terrain,
+            substeps,
+            episode: None,
+        })
+    }
+
+    /// Observation layout.
+    pub fn layout(&self) -> &ObsLayout {
+        &self.layout
+    }
+
+    /// Observation width.
+    pub fn obs_dim(&self) -> usize {
+        self.layout.dim
+    }
+
+    /// The config.
+    pub fn config(&self) -> &EnvConfig {
+        &self.cfg
+    }
+
+    /// The action mapping.
+    pub fn action_map(&self) -> &ActionMap {
+        &self.amap
+    }
+
+    /// The current episode's terrain (ground truth for evaluation).
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    /// The simulation (tests and evaluation).
+    pub fn sim_mut(&mut self) -> &mut Sim {
+        &mut self.sim
+    }
+
+    /// Control period [s].
+    pub fn dt(&self) -> f64 {
+        self.substeps as f64 * self.sim.timestep()
+    }
+
+    /// Episode length [control steps].
+    pub fn max_steps(&self) -> usize {
+        self.max_steps
+    }
+
+    /// Start an episode: draw its terrain and spawn yaw from `seed`, spawn on the surface,
+    /// settle in the neutral pose, and write the first observation into `obs`.
+    pub fn reset_into(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        self.terrain = self.terrain_spec.generate(rng.next_u64())?;
+        let (lo, elev, base) = HFIELD_RANGE;
+        let hf = self.terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
+        self.sim.set_hfield(&hf.data)?;
+        let yaw = if self.cfg.spawn_yaw > 0.0 {
+            rng.gen_range(-self.cfg.spawn_yaw..self.cfg.spawn_yaw)
+        } else {
+            0.0
+        };
+        let [x, y] = self.cfg.spawn_xy;
+        spawn(&mut self.sim, &self.spec, &self.terrain.heightmap, x, y, yaw)?;
+        let neutral = *self.amap.neutral();
+        for _ in 0..self.cfg.settle_steps {
+            self.sim.step_control(&neutral, &neutral, self.substeps);
+        }
+        let yaw0 = rpy(self.sim.torso_quat())[2];
+        self.episode = Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: neutral, rng });
+        self.observe(obs);
+        Ok(())
+    }
+
+    /// `reset_into` with an owned observation.
+    pub fn reset(&mut self, seed: u64) -> Result<Vec<f32>, EnvError> {
+        let mut obs = vec![0.0; self.obs_dim()];
+        self.reset_into(seed, &mut obs)?;
+        Ok(obs)
+    }
+
+    /// `step_into` with an owned observation.
+    pub fn step(&mut self, action: &[f32]) -> Result<Step, EnvError> {
+        let mut obs = vec![0.0; self.obs_dim()];
+        let r = self.step_into(action, &mut obs)?;
+        Ok(Step { obs, reward: r.reward, terminated: r.terminated, truncated: r.truncated, info: r.info })
+    }
+
+    /// Apply `action` for one control period; write the next observation into `obs`.
+    pub fn step_into(&mut self, action: &[f32], obs: &mut [f32]) -> Result<StepResult, EnvError> {
+        let targets = self.amap.targets(action)?;
+        let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        let prev_targets = ep.prev_targets;
+        self.sim.step_control(&prev_targets, &targets, self.substeps);
+        let (info, reward) = self.measure(action);
+        let terminated = info.fell || info.diverged;
+        let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
+        ep.step += 1;
+        ep.prev_targets = targets;
+        ep.prev_action.iter_mut().zip(action).for_each(|(p, a)| *p = a.clamp(-1.0, 1.0));
+        let truncated = !terminated && ep.step >= self.max_steps;
+        self.observe(obs);
+        Ok(StepResult { reward, terminated, truncated, info })
+    }
+
+    fn measure(&self, action: &[f32]) -> (StepInfo, f64) {
+        let ep = self.episode.as_ref().expect("measure runs inside an episode");
+        let sim = &self.sim;
+        let (pos, quat) = (sim.torso_pos(), sim.torso_quat());
+        let angles = rpy(quat);
+        let qvel = sim.data().qvel();
+        let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
+        let (s, c) = ep.yaw0.sin_cos();
+        let forward = c * vx + s * vy;
+        let v = match self.cfg.velocity {
+            VelocityMode::Forward => forward,
+            VelocityMode::Horizontal => vx.hypot(vy),
+        };
+        let joint_vel = sim.joint_velocities();
+        let torque = &sim.data().actuator_force()[..18];
+        let x = RewardInputs {
+            v,
+            v_target: self.cfg.v_target,
+            q_w: relative_to_heading(quat, ep.yaw0)[0],
+            roll: angles[0],
+            pitch: angles[1],
+            vz,
+            action,
+            prev_action: &ep.prev_action,
+            torque,
+            qvel: &joint_vel,
+        };
+        let terms = compute(&self.cfg.reward, self.w_obstacle, &x);
+        let ground_z = self.terrain.heightmap.height_at_mujoco(pos[0], pos[1]);
+        let t = &self.cfg.termination;
+        let fell = pos[2] - ground_z < t.min_height
+            || angles[0].abs() > t.max_tilt
+            || angles[1].abs() > t.max_tilt
+            || (t.torso_contact && sim.torso_touches_ground());
+        let acc = sim.sensor::<3>(sim.indices().imu_adr[2]);
+        let mut feet_xy = [[0.0; 2]; 6];
+        for (f, g) in feet_xy.iter_mut().zip(sim.indices().foot_geoms) {
+            let p = sim.data().geom_xpos()[g];
+            *f = [p[0], p[1]];
+        }
+        let info = StepInfo {
+            terms,
+            t: (ep.step + 1) as f64 * self.dt(),
+            forward_speed: forward,
+            pos,
+            rpy: angles,
+            ground_z,
+            vert_acc: body_to_world(quat, acc)[2] - 9.81,
+            feet_xy,
+            joints: sim.joint_angles(),
+            fell,
+            diverged: sim.diverged(),
+        };
+        (info, terms.total)
+    }
+
+    fn observe(&mut self, out: &mut [f32]) {
+        let ep = self.episode.as_mut().expect("observe runs inside an episode");
+        let sim = &self.sim;
+        let idx = sim.indices();
+        let quat = relative_to_heading(sim.torso_quat(), ep.yaw0);
+        let mut p = Proprio {
+            position: sim.torso_pos(),
+            orientation: quat,
+            lin_vel: sim.sensor::<3>(idx.imu_adr[3]),
+            ang_vel: sim.sensor::<3>(idx.imu_adr[1]),
+            joint_pos: sim.joint_angles(),
+            joint_vel: sim.joint_velocities(),
+        };
+        p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
+        add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
+        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, out);
+        // A diverged state must not poison the learner: non-finite readings become 0 (the
+        // episode is terminated, so the value is never bootstrapped from).
+        out.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);
+    }
+}
+
+fn add_noise(n: &crate::config::NoiseConfig, p: &mut Proprio, rng: &mut ChaCha8Rng) {
+    let mut jitter = |vals: &mut [f64], std: f64| {
+        if std > 0.0 {
+            for v in vals.iter_mut() {
+                let z: f64 = StandardNormal.sample(rng);
+                *v += std * z;
+            }
+        }
+    };
+    jitter(&mut p.orientation, n.orientation);
+    jitter(&mut p.lin_vel, n.lin_vel);
+    jitter(&mut p.ang_vel, n.ang_vel);
+    jitter(&mut p.joint_pos, n.joint_pos);
+    jitter(&mut p.joint_vel, n.joint_vel);
+    if n.orientation > 0.0 {
+        let norm = p.orientation.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+        p.orientation.iter_mut().for_each(|v| *v /= norm);
+    }
+}

@@ -1,0 +1,147 @@
+//! The observation, eq. 12 — proprioception only. Default layout (46 values):
+//!
+//! | slice | width | content | units / scale |
+//! |---|---|---|---|
+//! | `orientation` | 4 | torso quaternion (w, x, y, z) relative to the start heading (IMU, yaw zeroed at reset) | – |
+//! | `lin_vel` | 3 | torso linear velocity in the torso frame (velocimeter, stand-in for an IMU estimate) | m/s |
+//! | `ang_vel` | 3 | torso angular velocity in the torso frame (gyro) | rad/s × `ang_vel_scale` |
+//! | `joint_pos` | 18 | joint angles minus the neutral pose (encoders) | rad |
+//! | `joint_vel` | 18 | joint angular velocities | rad/s × `joint_vel_scale` |
+//! | `prev_action` | 18 | previous action (optional) | [−1, 1] |
+//! | `command` | 1 | target speed v_tar (optional) | m/s |
+//!
+//! With `paper_position` a `position` slice (3, world x/y/z in metres) comes first, as in the
+//! paper's public code. Without it nothing in the observation depends on where the robot is.
+//! The first three slices (and `command`) feed the actor's micro-network A (torso), the rest
+//! micro-network B (legs).
+
+use std::ops::Range;
+
+use crate::config::ObsConfig;
+
+/// One named slice of the observation.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Slice {
+    /// Slice name.
+    pub name: &'static str,
+    /// Index range in the observation.
+    pub range: Range<usize>,
+    /// Which actor micro-network reads it: "torso" (A) or "legs" (B).
+    pub group: &'static str,
+}
+
+/// The observation layout of a config.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ObsLayout {
+    /// Slices in order.
+    pub slices: Vec<Slice>,
+    /// Total width.
+    pub dim: usize,
+}
+
+impl ObsLayout {
+    /// Layout for `cfg`.
+    pub fn new(cfg: &ObsConfig) -> Self {
+        let mut parts: Vec<(&'static str, usize, &'static str)> = Vec::new();
+        if cfg.paper_position {
+            parts.push(("position", 3, "torso"));
+        }
+        parts.extend([("orientation", 4, "torso"), ("lin_vel", 3, "torso"), ("ang_vel", 3, "torso")]);
+        parts.extend([("joint_pos", 18, "legs"), ("joint_vel", 18, "legs")]);
+        if cfg.prev_action {
+            parts.push(("prev_action", 18, "legs"));
+        }
+        if cfg.command {
+            parts.push(("command", 1, "torso"));
+        }
+        let mut slices = Vec::new();
+        let mut at = 0;
+        for (name, w, group) in parts {
+            slices.push(Slice { name, range: at..at + w, group });
+            at += w;
+        }
+        Self { slices, dim: at }
+    }
+
+    /// The slice called `name`, if present.
+    pub fn get(&self, name: &str) -> Option<&Slice> {
+        self.slices.iter().find(|s| s.name == name)
+    }
+
+    /// Index ranges of one actor group ("torso" or "legs").
+    pub fn group(&self, group: &str) -> Vec<Range<usize>> {
+        self.slices.iter().filter(|s| s.group == group).map(|s| s.range.clone()).collect()
+    }
+}
+
+/// Raw proprioceptive readings of one step (before scaling and noise).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Proprio {
+    /// Torso world position [m] (only observed with `paper_position`).
+    pub position: [f64; 3],
+    /// Torso quaternion relative to the start heading.
+    pub orientation: [f64; 4],
+    /// Torso-frame linear velocity [m/s].
+    pub lin_vel: [f64; 3],
+    /// Torso-frame angular velocity [rad/s].
+    pub ang_vel: [f64; 3],
+    /// Joint angles minus neutral [rad].
+    pub joint_pos: [f64; 18],
+    /// Joint velocities [rad/s].
+    pub joint_vel: [f64; 18],
+}
+
+/// Write the observation of `p` into `out` (length `layout.dim`).
+pub fn write_obs(
+    cfg: &ObsConfig,
+    layout: &ObsLayout,
+    p: &Proprio,
+    prev_action: &[f32],
+    v_target: f64,
+    out: &mut [f32],
+) {
+    let mut at = 0;
+    let mut put = |vals: &mut dyn Iterator<Item = f64>| {
+        for v in vals {
+            out[at] = v as f32;
+            at += 1;
+        }
+    };
+    if cfg.paper_position {
+        put(&mut p.position.iter().copied());
+    }
+    put(&mut p.orientation.iter().copied());
+    put(&mut p.lin_vel.iter().copied());
+    put(&mut p.ang_vel.iter().map(|w| w * cfg.ang_vel_scale));
+    put(&mut p.joint_pos.iter().copied());
+    put(&mut p.joint_vel.iter().map(|w| w * cfg.joint_vel_scale));
+    if cfg.prev_action {
+        put(&mut prev_action.iter().map(|a| f64::from(*a)));
+    }
+    if cfg.command {
+        put(&mut std::iter::once(v_target));
+    }
+    debug_assert_eq!(at, layout.dim);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_layout_is_46_wide_without_position() {
+        let l = ObsLayout::new(&ObsConfig::default());
+        assert_eq!(l.dim, 46);
+        assert!(l.get("position").is_none());
+        assert_eq!(l.group("torso"), vec![0..4, 4..7, 7..10]);
+        assert_eq!(l.group("legs"), vec![10..28, 28..46]);
+    }
+
+    #[test]
+    fn optional_slices_extend_the_layout() {
+        let cfg = ObsConfig { prev_action: true, command: true, paper_position: true, ..Default::default() };
+        let l = ObsLayout::new(&cfg);
+        assert_eq!(l.dim, 3 + 46 + 18 + 1);
+        assert_eq!(l.get("position").map(|s| s.range.clone()), Some(0..3));
+    }
+}

@@ -1,0 +1,260 @@
+//! Reward terms: one pure function per term, a typed weights struct, and the per-term record
+//! that `info` carries and the logger writes as `reward/<name>`.
+//!
+//! Paper terms (v_tar = 0.4 m/s):
+//! - speed, eq. 15: r_v = 1/(|v − v_tar| + 1) − 1/(v_tar + 1)
+//! - heading, eq. 16: r_θ = √2·arccos(q_w), q the torso rotation relative to the start heading
+//! - walk total, eq. 14: r_t = λ1·r_v − λ2·r_θ
+//! - obstacle, eq. 17: r_e = (4·pitch)² + (3·roll)²
+//! - avoid total, eq. 18: r'_t = r_t − r_e
+//!
+//! Extra shaping terms (action rate, mechanical power, vertical velocity) exist for
+//! experiments; their weights default to zero, so the default reward is the paper's.
+
+use serde::{Deserialize, Serialize};
+
+/// Weights of the reward terms. A weight of 0 turns its term off.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RewardWeights {
+    /// λ1 on the speed reward r_v (eq. 14). The paper gives no value; default 10, the
+    /// paper's public code.
+    pub speed: f64,
+    /// λ2 on the heading penalty r_θ (eq. 14). Default 0.7, the paper's public code.
+    pub heading: f64,
+    /// Weight on the obstacle penalty r_e (eq. 18 uses 1). `None` → the task decides: 1 on
+    /// the avoid tasks (eq. 18), 0 on walk (eq. 14).
+    pub obstacle: Option<f64>,
+    /// Weight on Σ(aₜ − aₜ₋₁)² [per step]. Default 0.
+    pub action_rate: f64,
+    /// Weight on mechanical power Σ|τ·q̇| [1/W]. Default 0.
+    pub power: f64,
+    /// Weight on the torso's vertical velocity squared [s²/m²]. Default 0.
+    pub vertical_velocity: f64,
+}
+
+impl Default for RewardWeights {
+    fn default() -> Self {
+        Self {
+            speed: 10.0,
+            heading: 0.7,
+            obstacle: None,
+            action_rate: 0.0,
+            power: 0.0,
+            vertical_velocity: 0.0,
+        }
+    }
+}
+
+/// Speed reward r_v, eq. 15: 1 − 1/(v_tar+1) at v = v_tar, 0 at v = 0, negative beyond 2·v_tar.
+pub fn speed_reward(v: f64, v_target: f64) -> f64 {
+    1.0 / ((v - v_target).abs() + 1.0) - 1.0 / (v_target + 1.0)
+}
+
+/// Heading penalty r_θ, eq. 16: √2·arccos(q_w) of the rotation relative to the start
+/// heading. q and −q are the same rotation, so |q_w| is used (range [0, √2·π/2]).
+pub fn heading_penalty(q_w: f64) -> f64 {
+    std::f64::consts::SQRT_2 * q_w.abs().min(1.0).acos()
+}
+
+/// Walk reward r_t, eq. 14: λ1·r_v − λ2·r_θ.
+pub fn walk_reward(lambda1: f64, r_v: f64, lambda2: f64, r_theta: f64) -> f64 {
+    lambda1 * r_v - lambda2 * r_theta
+}
+
+/// Obstacle penalty r_e, eq. 17: (4·pitch)² + (3·roll)² [rad²].
+pub fn obstacle_penalty(roll: f64, pitch: f64) -> f64 {
+    (4.0 * pitch).powi(2) + (3.0 * roll).powi(2)
+}
+
+/// Avoid reward r'_t, eq. 18: r_t − r_e.
+pub fn avoid_reward(r_t: f64, r_e: f64) -> f64 {
+    r_t - r_e
+}
+
+/// Action-rate penalty Σ(aₜ − aₜ₋₁)² over normalised actions.
+pub fn action_rate_penalty(a: &[f32], prev: &[f32]) -> f64 {
+    a.iter().zip(prev).map(|(x, y)| f64::from(x - y).powi(2)).sum()
+}
+
+/// Mechanical power Σ|τ·q̇| [W].
+pub fn power_penalty(torque: &[f64], qvel: &[f64]) -> f64 {
+    torque.iter().zip(qvel).map(|(t, v)| (t * v).abs()).sum()
+}
+
+/// Vertical-velocity penalty v_z² [m²/s²].
+pub fn vertical_velocity_penalty(vz: f64) -> f64 {
+    vz * vz
+}
+
+/// The measurements the reward is computed from (one control step).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RewardInputs<'a> {
+    /// Velocity v of eq. 15 [m/s] (see `VelocityMode`).
+    pub v: f64,
+    /// Target speed v_tar [m/s].
+    pub v_target: f64,
+    /// q_w of the torso rotation relative to the start heading.
+    pub q_w: f64,
+    /// Torso roll [rad].
+    pub roll: f64,
+    /// Torso pitch [rad].
+    pub pitch: f64,
+    /// Torso vertical velocity [m/s].
+    pub vz: f64,
+    /// This step's normalised action.
+    pub action: &'a [f32],
+    /// Previous step's normalised action.
+    pub prev_action: &'a [f32],
+    /// Actuator torques [N·m].
+    pub torque: &'a [f64],
+    /// Joint velocities [rad/s].
+    pub qvel: &'a [f64],
+}
+
+/// Every term, raw and weighted, and the total (= sum of the weighted terms).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct RewardTerms {
+    /// r_v (eq. 15).
+    pub speed_raw: f64,
+    /// r_θ (eq. 16).
+    pub heading_raw: f64,
+    /// r_e (eq. 17).
+    pub obstacle_raw: f64,
+    /// Σ(Δa)².
+    pub action_rate_raw: f64,
+    /// Σ|τ·q̇| [W].
+    pub power_raw: f64,
+    /// v_z² [m²/s²].
+    pub vertical_velocity_raw: f64,
+    /// +λ1·r_v.
+    pub speed: f64,
+    /// −λ2·r_θ.
+    pub heading: f64,
+    /// −w_e·r_e.
+    pub obstacle: f64,
+    /// −w·Σ(Δa)².
+    pub action_rate: f64,
+    /// −w·power.
+    pub power: f64,
+    /// −w·v_z².
+    pub vertical_velocity: f64,
+    /// Sum of the weighted terms.
+    pub total: f64,
+}
+
+impl RewardTerms {
+    /// Named weighted terms, for logging as `reward/<name>`.
+    pub fn named(&self) -> [(&'static str, f64); 6] {
+        [
+            ("speed", self.speed),
+            ("heading", self.heading),
+            ("obstacle", self.obstacle),
+            ("action_rate", self.action_rate),
+            ("power", self.power),
+            ("vertical_velocity", self.vertical_velocity),
+        ]
+    }
+}
+
+/// Evaluate every term with weights `w` and obstacle weight `w_obstacle` (resolved by the task).
+/// With only λ1, λ2 (and w_obstacle = 1) non-zero this is exactly eq. 14 (eq. 18).
+pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> RewardTerms {
+    let mut t = RewardTerms {
+        speed_raw: speed_reward(x.v, x.v_target),
+        heading_raw: heading_penalty(x.q_w),
+        obstacle_raw: obstacle_penalty(x.roll, x.pitch),
+        action_rate_raw: action_rate_penalty(x.action, x.prev_action),
+        power_raw: power_penalty(x.torque, x.qvel),
+        vertical_velocity_raw: vertical_velocity_penalty(x.vz),
+        ..RewardTerms::default()
+    };
+    let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
+    t.speed = w.speed * t.speed_raw;
+    t.heading = -w.heading * t.heading_raw;
+    t.obstacle = -w_obstacle * t.obstacle_raw;
+    t.action_rate = -w.action_rate * t.action_rate_raw;
+    t.power = -w.power * t.power_raw;
+    t.vertical_velocity = -w.vertical_velocity * t.vertical_velocity_raw;
+    let paper = avoid_reward(r_t, -t.obstacle);
+    t.total = paper + t.action_rate + t.power + t.vertical_velocity;
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn speed_reward_at_target_and_rest() {
+        let vt = 0.4;
+        assert!((speed_reward(vt, vt) - (1.0 - 1.0 / (vt + 1.0))).abs() < 1e-12);
+        assert!(speed_reward(0.0, vt).abs() < 1e-12);
+        assert!(speed_reward(0.9, vt) < 0.0);
+    }
+
+    #[test]
+    fn heading_penalty_hand_values() {
+        assert_eq!(heading_penalty(1.0), 0.0);
+        assert_eq!(heading_penalty(-1.0), 0.0);
+        // 90° yaw: q_w = cos(45°) → √2·π/4.
+        let qw = std::f64::consts::FRAC_PI_4.cos();
+        assert!((heading_penalty(qw) - std::f64::consts::SQRT_2 * std::f64::consts::FRAC_PI_4).abs() < 1e-12);
+    }
+
+    #[test]
+    fn obstacle_penalty_hand_value() {
+        assert!((obstacle_penalty(0.1, 0.2) - (0.8f64.powi(2) + 0.3f64.powi(2))).abs() < 1e-12);
+    }
+
+    #[test]
+    fn walk_and_avoid_totals() {
+        assert!((walk_reward(10.0, 0.2, 0.7, 0.5) - 1.65).abs() < 1e-12);
+        assert!((avoid_reward(1.65, 0.4) - 1.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shaping_terms_hand_values() {
+        assert!((action_rate_penalty(&[1.0, 0.5], &[0.0, 0.0]) - 1.25).abs() < 1e-12);
+        assert!((power_penalty(&[2.0, -1.0], &[1.0, 3.0]) - 5.0).abs() < 1e-12);
+        assert_eq!(vertical_velocity_penalty(-0.3), 0.09);
+    }
+
+    #[test]
+    fn total_is_the_sum_of_weighted_terms_on_random_states() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let w = RewardWeights { action_rate: 0.3, power: 0.01, vertical_velocity: 2.0, ..Default::default() };
+        for _ in 0..1000 {
+            let a: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
+            let p: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
+            let tq: Vec<f64> = (0..18).map(|_| rng.gen_range(-3.0..3.0)).collect();
+            let qv: Vec<f64> = (0..18).map(|_| rng.gen_range(-5.0..5.0)).collect();
+            let x = RewardInputs {
+                v: rng.gen_range(-1.0..1.0),
+                v_target: 0.4,
+                q_w: rng.gen_range(-1.0..1.0),
+                roll: rng.gen_range(-1.0..1.0),
+                pitch: rng.gen_range(-1.0..1.0),
+                vz: rng.gen_range(-1.0..1.0),
+                action: &a,
+                prev_action: &p,
+                torque: &tq,
+                qvel: &qv,
+            };
+            let t = compute(&w, rng.gen_range(0.0..2.0), &x);
+            let sum: f64 = t.named().iter().map(|(_, v)| v).sum();
+            assert!((t.total - sum).abs() < 1e-9, "{t:?}");
+        }
+    }
+
+    #[test]
+    fn default_weights_are_the_papers_reward() {
+        let w = RewardWeights::default();
+        let x =
+            RewardInputs { v: 0.3, v_target: 0.4, q_w: 0.99, roll: 0.1, pitch: -0.05, ..Default::default() };
+        let t = compute(&w, 1.0, &x);
+        let r_t = walk_reward(10.0, speed_reward(0.3, 0.4), 0.7, heading_penalty(0.99));
+        assert!((t.total - avoid_reward(r_t, obstacle_penalty(0.1, -0.05))).abs() < 1e-12);
+    }
+}

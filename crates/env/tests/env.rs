@@ -1,0 +1,133 @@
+//! The MDP's contract: spaces, blindness, determinism, termination vs truncation, divergence.
+
+use hexapod_env::vec_env::VecStep;
+use hexapod_env::{EnvConfig, EnvError, HexapodEnv, TaskKind, VecEnv};
+use hexapod_terrain::{TerrainKind, TerrainSpec};
+use rand::{Rng, SeedableRng};
+
+fn flat(cfg: EnvConfig) -> EnvConfig {
+    EnvConfig { terrain: Some(TerrainSpec::default_for(TerrainKind::Flat)), ..cfg }
+}
+
+fn random_actions(rng: &mut impl Rng, n: usize) -> Vec<f32> {
+    (0..n * 18).map(|_| rng.gen_range(-1.0..1.0)).collect()
+}
+
+#[test]
+fn contract_over_every_task() {
+    for task in TaskKind::ALL {
+        let mut env = HexapodEnv::new(EnvConfig { task, ..Default::default() }).expect("env");
+        let obs = env.reset(11).expect("reset");
+        assert_eq!(obs.len(), env.obs_dim());
+        assert_eq!(env.obs_dim(), 46);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        for _ in 0..200 {
+            let a = random_actions(&mut rng, 1);
+            let s = env.step(&a).expect("step");
+            assert_eq!(s.obs.len(), env.obs_dim());
+            assert!(s.obs.iter().all(|v| v.is_finite()), "{task:?}: non-finite obs");
+            assert!(s.reward.is_finite(), "{task:?}: reward {}", s.reward);
+            assert!(!s.info.diverged, "{task:?} diverged");
+            let sum: f64 = s.info.terms.named().iter().map(|(_, v)| v).sum();
+            assert!((sum - s.reward).abs() < 1e-9);
+            if s.terminated || s.truncated {
+                env.reset(12).expect("reset");
+            }
+        }
+    }
+}
+
+#[test]
+fn observation_is_blind_to_absolute_position() {
+    let mut a = HexapodEnv::new(flat(EnvConfig::default())).expect("env");
+    let mut b = HexapodEnv::new(flat(EnvConfig { spawn_xy: [1.0, 0.0], ..Default::default() })).expect("env");
+    let (oa, ob) = (a.reset(3).expect("reset"), b.reset(3).expect("reset"));
+    let max = oa.iter().zip(&ob).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+    assert!(max < 1e-4, "observations differ by {max}");
+    // The paper's layout does see it.
+    let cfg = EnvConfig { spawn_xy: [1.0, 0.0], ..Default::default() };
+    let mut c = HexapodEnv::new(flat(EnvConfig {
+        obs: hexapod_env::config::ObsConfig { paper_position: true, ..Default::default() },
+        ..cfg
+    }))
+    .expect("env");
+    let oc = c.reset(3).expect("reset");
+    assert!((oc[0] - 1.0).abs() < 1e-3, "paper layout x = {}", oc[0]);
+}
+
+fn rollout(threads: usize) -> Vec<(Vec<f32>, Vec<f32>)> {
+    let mut v = VecEnv::new(&EnvConfig::default(), 3, threads).expect("vec env");
+    let mut obs = vec![0.0; 3 * v.obs_dim()];
+    v.reset(5, &mut obs).expect("reset");
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+    let mut out = VecStep::default();
+    let mut log = Vec::new();
+    for _ in 0..500 {
+        let a = random_actions(&mut rng, 3);
+        v.step(&a, &mut out).expect("step");
+        log.push((out.obs.clone(), out.reward.clone()));
+    }
+    log
+}
+
+#[test]
+fn same_seed_same_actions_are_bit_identical_on_one_and_two_threads() {
+    let (a, b) = (rollout(1), rollout(2));
+    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+        assert!(x.0.iter().zip(&y.0).all(|(p, q)| p.to_bits() == q.to_bits()), "obs differ at step {k}");
+        assert!(x.1.iter().zip(&y.1).all(|(p, q)| p.to_bits() == q.to_bits()), "reward differs at step {k}");
+    }
+}
+
+#[test]
+fn a_fall_terminates_and_the_time_limit_truncates() {
+    let mut env = HexapodEnv::new(flat(EnvConfig::default())).expect("env");
+    env.reset(1).expect("reset");
+    // Tip the robot onto its side.
+    let q = env.sim_mut().data_mut().qpos_mut();
+    let h = std::f64::consts::FRAC_PI_4;
+    q[3..7].copy_from_slice(&[h.cos(), h.sin(), 0.0, 0.0]);
+    let mut terminated = false;
+    for _ in 0..50 {
+        let s = env.step(&[0.0; 18]).expect("step");
+        if s.terminated {
+            assert!(s.info.fell && !s.truncated);
+            terminated = true;
+            break;
+        }
+    }
+    assert!(terminated, "tipped robot not detected as fallen");
+
+    let mut env =
+        HexapodEnv::new(flat(EnvConfig { episode_seconds: 0.2, ..Default::default() })).expect("env");
+    env.reset(1).expect("reset");
+    for k in 1..=10 {
+        let s = env.step(&[0.0; 18]).expect("step");
+        assert_eq!(s.truncated, k == 10, "step {k}");
+        assert!(!s.terminated);
+    }
+}
+
+#[test]
+fn divergence_terminates_and_the_next_reset_is_clean() {
+    let mut env = HexapodEnv::new(flat(EnvConfig::default())).expect("env");
+    env.reset(1).expect("reset");
+    env.sim_mut().data_mut().qvel_mut().iter_mut().for_each(|v| *v = 1e12);
+    let s = env.step(&[0.0; 18]).expect("a diverged step is a result, not an error");
+    assert!(s.terminated && s.info.diverged, "{:?}", s.info);
+    assert!(s.obs.iter().all(|v| v.is_finite()));
+    env.reset(2).expect("reset");
+    let s = env.step(&[0.0; 18]).expect("step");
+    assert!(!s.info.diverged && !s.terminated);
+}
+
+#[test]
+fn bad_actions_are_errors() {
+    let mut env = HexapodEnv::new(EnvConfig::default()).expect("env");
+    assert!(matches!(env.step(&[0.0; 18]), Err(EnvError::NotReset)));
+    env.reset(0).expect("reset");
+    let mut a = [0.0f32; 18];
+    a[3] = f32::INFINITY;
+    assert!(matches!(env.step(&a), Err(EnvError::NonFiniteAction { index: 3, .. })));
+    assert!(matches!(env.step(&[0.0; 5]), Err(EnvError::ActionSize { got: 5 })));
+}
