@@ -16,7 +16,7 @@ fn curves(algo: &str, top: f64, seeds: u64) -> AlgoCurves {
             let points = (0..300)
                 .map(|k| {
                     let step = k as f64 * 10_000.0 + s as f64 * 3_000.0;
-                    let noise = 40.0 * ((k as f64 * 1.7 + s as f64).sin());
+                    let noise = 40.0 * ((k as f64 * 1.7 + s as f64).sin()) + 60.0 * (s as f64 - 1.0) * (k as f64 / 300.0);
                     (step, top * (1.0 - (-step / 8e5).exp()) + noise - 100.0)
                 })
                 .collect();
@@ -26,7 +26,7 @@ fn curves(algo: &str, top: f64, seeds: u64) -> AlgoCurves {
     AlgoCurves { algo: algo.into(), seeds }
 }
 
-fn run(label: &str, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -> EvalRun {
+fn run(label: &str, phase: f64, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -> EvalRun {
     let terrain = move |x: f64, y: f64| -> f64 {
         match obstacle {
             Obstacle::Pit { centre, rim_radius } => {
@@ -41,7 +41,10 @@ fn run(label: &str, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -
         }
     };
     let secs = if task == Task::Walk { 8.0 } else { 10.0 };
-    let trace = walking(secs, terrain, bend);
+    let mut trace = walking(secs, phase, terrain, bend);
+    for (i, r) in trace.rows.iter_mut().enumerate() {
+        r.vert_acc = 0.8 * (1.0 + phase) * (i as f64 * 0.5 + phase).sin() * (-(i as f64) * 0.002).exp();
+    }
     let p = MetricParams::default();
     let eps = vec![episode_metrics(&trace, &obstacle, task, &p).expect("metrics"); 3];
     let eval = EvalFile::new(task, 1, format!("policies/{label}"), p, eps).expect("eval");
@@ -60,10 +63,10 @@ fn report_writes_every_figure_non_empty() {
         title: "Synthetic report".into(),
         training: vec![curves("SAC", 900.0, 3), curves("PPO", 600.0, 3), curves("TD3", 750.0, 2)],
         runs: vec![
-            run("SAC", Task::Walk, Obstacle::None, |x| 0.04 * x),
-            run("tripod", Task::Walk, Obstacle::None, |x| -0.02 * x),
-            run("SAC", Task::AvoidPit, pit, detour(1.6, 0.55, 1.0)),
-            run("SAC", Task::AvoidSlope, hill, detour(1.8, 0.65, -1.0)),
+            run("SAC", 0.0, Task::Walk, Obstacle::None, |x| 0.04 * x),
+            run("tripod", 0.3, Task::Walk, Obstacle::None, |x| -0.02 * x),
+            run("SAC", 0.15, Task::AvoidPit, pit, detour(1.6, 0.55, 1.0)),
+            run("SAC", 0.45, Task::AvoidSlope, hill, detour(1.8, 0.65, -1.0)),
         ],
     };
     let dir = std::env::var_os("HEXAPOD_EVAL_REPORT_DIR")

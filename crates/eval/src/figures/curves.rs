@@ -9,8 +9,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::legend::{column_width, draw_column, Entry, Icon};
 use super::render::{DrawResult, Figure};
-use super::style::{algo_colour, fmt_steps, FAMILY, LABEL, LEGEND, LINE, TICK, TITLE};
+use super::style::{algo_colour, fmt_steps, tick, FAMILY, LABEL, LINE, MAJOR_GRID, MINOR_GRID, TICK, TITLE};
 
 /// Number of bins along the step axis.
 const BINS: usize = 100;
@@ -89,7 +90,7 @@ fn binned(points: &[(f64, f64)], lo: f64, width: f64) -> Vec<Option<f64>> {
     out
 }
 
-/// Fig. 8 as a [`Figure`].
+/// Fig. 8 as a [`Figure`]: the line is the mean over seeds, the band their min–max.
 #[derive(Debug, Clone)]
 pub struct TrainingCurves {
     /// Title above the plot.
@@ -98,8 +99,33 @@ pub struct TrainingCurves {
     pub algos: Vec<AlgoCurves>,
 }
 
+impl TrainingCurves {
+    fn legend(&self) -> Vec<Entry> {
+        let plural = |n: usize| if n == 1 { "" } else { "s" };
+        self.algos
+            .iter()
+            .enumerate()
+            .map(|(i, a)| Entry {
+                label: format!("{} ({} seed{})", a.algo, a.seeds.len(), plural(a.seeds.len())),
+                colour: algo_colour(&a.algo, i),
+                icon: Icon::Band,
+            })
+            .collect()
+    }
+
+    fn legend_width(&self) -> u32 {
+        column_width(self.legend().iter().map(|e| e.label.chars().count()))
+    }
+}
+
 impl Figure for TrainingCurves {
+    fn size(&self) -> (u32, u32) {
+        (1400 + self.legend_width(), 900)
+    }
+
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        let (w, _) = root.dim_in_pixel();
+        let (plot, side) = root.split_horizontally(w.saturating_sub(self.legend_width()));
         let bands: Vec<(usize, &AlgoCurves, Vec<BandPoint>)> =
             self.algos.iter().enumerate().map(|(i, a)| (i, a, band(a))).filter(|(_, _, b)| !b.is_empty()).collect();
         let all = bands.iter().flat_map(|(_, _, b)| b.iter());
@@ -109,7 +135,7 @@ impl Figure for TrainingCurves {
         let (x0, x1) = if x0 < x1 { (x0.min(0.0), x1) } else { (0.0, 1.0) };
         let pad = if y1 > y0 { 0.05 * (y1 - y0) } else { 1.0 };
         let (y0, y1) = if y0.is_finite() { (y0 - pad, y1 + pad) } else { (0.0, 1.0) };
-        let mut chart = ChartBuilder::on(root)
+        let mut chart = ChartBuilder::on(&plot)
             .caption(&self.title, (FAMILY, TITLE))
             .margin(24)
             .x_label_area_size(90)
@@ -122,27 +148,17 @@ impl Figure for TrainingCurves {
             .axis_desc_style((FAMILY, LABEL))
             .label_style((FAMILY, TICK))
             .x_label_formatter(&|x| fmt_steps(*x))
-            .light_line_style(RGBColor(235, 235, 235))
+            .y_label_formatter(&|y| tick(*y, y1 - y0))
+            .light_line_style(MINOR_GRID)
+            .bold_line_style(MAJOR_GRID)
             .draw()?;
         for (i, algo, pts) in &bands {
             let c = algo_colour(&algo.algo, *i);
             let mut outline: Vec<(f64, f64)> = pts.iter().map(|p| (p.step, p.high)).collect();
             outline.extend(pts.iter().rev().map(|p| (p.step, p.low)));
             chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.22).filled())))?;
-            let label = format!("{} ({} seed{})", algo.algo, algo.seeds.len(), if algo.seeds.len() == 1 { "" } else { "s" });
-            chart
-                .draw_series(LineSeries::new(pts.iter().map(|p| (p.step, p.mean)), c.stroke_width(LINE)))?
-                .label(label)
-                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 36, y + 6)], c.filled()));
+            chart.draw_series(LineSeries::new(pts.iter().map(|p| (p.step, p.mean)), c.stroke_width(LINE)))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FAMILY, LEGEND))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .margin(16)
-            .draw()?;
-        Ok(())
+        draw_column(&side, &self.legend(), 90)
     }
 }

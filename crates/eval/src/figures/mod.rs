@@ -3,6 +3,7 @@
 
 mod contour;
 mod heightgrid;
+mod legend;
 mod curves;
 mod render;
 mod style;
@@ -12,6 +13,7 @@ mod timeseries;
 pub use contour::{contour_segments, nice_levels};
 pub use curves::{band, AlgoCurves, BandPoint, SeedCurve, TrainingCurves};
 pub use render::{render, Figure};
+pub use legend::{Entry, Icon};
 pub use heightgrid::{DisplayGrid, HeightGrid};
 pub use terrain::{LabelledPath, TerrainMap};
 pub use timeseries::{Quantity, Series, TimeSeries};

@@ -47,6 +47,8 @@ fn render_png(fig: &impl Figure, path: &Path) -> Result<Vec<u8>> {
     }
     let mut out = Vec::new();
     let mut enc = png::Encoder::new(&mut out, w, h);
+    enc.set_compression(png::Compression::Best);
+    enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
     let mut writer = enc.write_header().map_err(|e| plot_err(path, e))?;

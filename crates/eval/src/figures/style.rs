@@ -74,3 +74,26 @@ fn trim(x: f64) -> String {
     let s = format!("{x:.2}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
+
+/// Width of the legend's icon column [px]; icons are drawn `LEGEND_ICON` wide inside it.
+pub const LEGEND_AREA: u32 = 60;
+/// Width of a legend icon [px].
+pub const LEGEND_ICON: i32 = 40;
+
+/// Tick label for value `v` on an axis spanning `span`: as many decimals as a step of about span/8 needs.
+pub fn tick(v: f64, span: f64) -> String {
+    let step = (span.abs() / 8.0).max(1e-12);
+    let decimals = (-step.log10().floor()).clamp(0.0, 6.0) as usize;
+    let s = format!("{v:.decimals$}");
+    // avoid "-0" / "-0.00"
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        s.trim_start_matches('-').to_string()
+    } else {
+        s
+    }
+}
+
+/// Colour of the minor grid lines.
+pub const MINOR_GRID: RGBColor = RGBColor(242, 242, 242);
+/// Colour of the major grid lines.
+pub const MAJOR_GRID: RGBColor = RGBColor(205, 205, 205);

@@ -3,11 +3,12 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::contour::{contour_segments, nice_levels};
 use super::heightgrid::HeightGrid;
 use super::render::{DrawResult, Figure};
-use super::style::{FAMILY, LABEL, LEGEND, TICK, TITLE};
+use super::style::{tick, FAMILY, LABEL, LEGEND, LEGEND_AREA, LEGEND_ICON, TICK, TITLE};
 use crate::obstacle::Obstacle;
 use crate::trace::Trace;
 
@@ -17,6 +18,8 @@ const MAX_CELLS: usize = 120;
 const PLOT_W: f64 = 1150.0;
 /// Width of the colour-bar column [px].
 const BAR_W: u32 = 240;
+/// Height of the title band [px].
+const TITLE_H: u32 = 70;
 /// Path colours: strong against the earth colour map.
 const PATH_COLOURS: [RGBColor; 4] = [RGBColor(200, 0, 160), RGBColor(230, 60, 0), RGBColor(20, 20, 20), RGBColor(255, 215, 0)];
 
@@ -92,6 +95,8 @@ impl TerrainMap {
             .disable_mesh()
             .x_desc("x [m]")
             .y_desc("y [m]")
+            .x_label_formatter(&|v| tick(*v, x1 - x0))
+            .y_label_formatter(&|v| tick(*v, y1 - y0))
             .axis_desc_style((FAMILY, LABEL))
             .label_style((FAMILY, TICK))
             .draw()?;
@@ -102,8 +107,10 @@ impl TerrainMap {
             Rectangle::new([(cx, cy), (cx + d.dx, cy + d.dy)], c.filled())
         }))?;
         let (xs, ys) = (d.xs(), d.ys());
-        let contour_style = RGBColor(30, 30, 30).mix(0.45).stroke_width(1);
         for level in nice_levels(zlo, zhi, 8) {
+            // dark lines on the light end of the colour map, light ones on the dark end
+            let shade = if (level - zlo) / (zhi - zlo) > 0.4 { RGBColor(30, 30, 30).mix(0.45) } else { WHITE.mix(0.5) };
+            let contour_style = shade.stroke_width(1);
             let segs = contour_segments(&d.z, &xs, &ys, level);
             chart.draw_series(segs.into_iter().map(|s| PathElement::new(s.to_vec(), contour_style)))?;
         }
@@ -113,6 +120,7 @@ impl TerrainMap {
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)
             .label_font((FAMILY, LEGEND))
+            .legend_area_size(LEGEND_AREA)
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK.mix(0.4))
             .margin(14)
@@ -137,7 +145,7 @@ impl TerrainMap {
         chart
             .draw_series(DashedLineSeries::new(ring, 16, 10, style))?
             .label(label)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 36, y)], style));
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], style));
         Ok(())
     }
 
@@ -152,12 +160,23 @@ impl TerrainMap {
             chart
                 .draw_series(std::iter::once(PathElement::new(pts.clone(), c.stroke_width(4))))?
                 .label(&p.label)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 36, y)], c.stroke_width(5)));
-            if let (Some(first), Some(last)) = (pts.first(), pts.last()) {
-                chart.draw_series([Circle::new(*first, 9, WHITE.filled()), Circle::new(*first, 9, BLACK.stroke_width(3))])?;
-                chart.draw_series(std::iter::once(Cross::new(*last, 10, BLACK.stroke_width(4))))?;
-            }
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], c.stroke_width(5)));
         }
+        // start and end markers on top of every path, in the legend once
+        let ends: Vec<((f64, f64), (f64, f64))> =
+            self.paths.iter().filter_map(|p| Some(((*p.points.first()?).into(), (*p.points.last()?).into()))).collect();
+        if ends.is_empty() {
+            return Ok(());
+        }
+        chart.draw_series(ends.iter().map(|e| Circle::new(e.0, 9, WHITE.filled())))?;
+        chart
+            .draw_series(ends.iter().map(|e| Circle::new(e.0, 9, BLACK.stroke_width(3))))?
+            .label("start")
+            .legend(|(x, y)| Circle::new((x + LEGEND_ICON / 2, y), 9, BLACK.stroke_width(3)));
+        chart
+            .draw_series(ends.iter().map(|e| Cross::new(e.1, 10, BLACK.stroke_width(4))))?
+            .label("end")
+            .legend(|(x, y)| Cross::new((x + LEGEND_ICON / 2, y), 10, BLACK.stroke_width(4)));
         Ok(())
     }
 
@@ -173,6 +192,7 @@ impl TerrainMap {
             .disable_mesh()
             .disable_x_axis()
             .y_desc("terrain height [m]")
+            .y_label_formatter(&|v| tick(*v, zhi - zlo))
             .axis_desc_style((FAMILY, LABEL))
             .label_style((FAMILY, TICK))
             .y_labels(8)
@@ -190,12 +210,15 @@ impl TerrainMap {
 impl Figure for TerrainMap {
     fn size(&self) -> (u32, u32) {
         let w = PLOT_W as u32 + 120 + 40 + BAR_W;
-        let h = self.plot_h() as u32 + 90 + 40 + 70;
+        let h = self.plot_h() as u32 + 90 + 40 + TITLE_H;
         (w, h)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
-        let body = root.titled(&self.title, (FAMILY, TITLE))?;
+        let (top, body) = root.split_vertically(TITLE_H);
+        let (tw, th) = top.dim_in_pixel();
+        let style = TextStyle::from((FAMILY, TITLE).into_font()).pos(Pos::new(HPos::Center, VPos::Center));
+        top.draw_text(&self.title, &style, ((tw / 2) as i32, (th / 2 + 6) as i32))?;
         let (w, _) = body.dim_in_pixel();
         let (map, bar) = body.split_horizontally(w.saturating_sub(BAR_W));
         self.draw_map(&map)?;

@@ -4,8 +4,10 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::legend::{column_width, draw_column, Entry, Icon};
 use super::render::{DrawResult, Figure};
-use super::style::{colour, FAMILY, LABEL, LEGEND, LINE, TICK, TITLE};
+use super::style::{
+colour, tick, FAMILY, LABEL, LINE, MAJOR_GRID, MINOR_GRID, TICK, TITLE};
 use crate::trace::{Trace, TraceRow};
 
 /// What a time-series figure shows.
@@ -122,10 +124,31 @@ impl TimeSeries {
     }
 }
 
+impl TimeSeries {
+    fn legend(&self) -> Vec<Entry> {
+        let mut e: Vec<Entry> =
+            self.series.iter().enumerate().map(|(i, s)| Entry { label: s.label.clone(), colour: colour(i), icon: Icon::Line }).collect();
+        if let Some((_, label)) = &self.target {
+            e.push(Entry { label: label.clone(), colour: BLACK, icon: Icon::Dashed });
+        }
+        e
+    }
+
+    fn legend_width(&self) -> u32 {
+        column_width(self.legend().iter().map(|e| e.label.chars().count()))
+    }
+}
+
 impl Figure for TimeSeries {
+    fn size(&self) -> (u32, u32) {
+        (1400 + self.legend_width(), 900)
+    }
+
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
+        let (w, _) = root.dim_in_pixel();
+        let (plot, side) = root.split_horizontally(w.saturating_sub(self.legend_width()));
         let (x0, x1, y0, y1) = self.ranges();
-        let mut chart = ChartBuilder::on(root)
+        let mut chart = ChartBuilder::on(&plot)
             .caption(&self.title, (FAMILY, TITLE))
             .margin(24)
             .x_label_area_size(90)
@@ -137,30 +160,17 @@ impl Figure for TimeSeries {
             .y_desc(&self.y_desc)
             .axis_desc_style((FAMILY, LABEL))
             .label_style((FAMILY, TICK))
-            .light_line_style(RGBColor(235, 235, 235))
+            .x_label_formatter(&|x| tick(*x, x1 - x0))
+            .y_label_formatter(&|y| tick(*y, y1 - y0))
+            .light_line_style(MINOR_GRID)
+            .bold_line_style(MAJOR_GRID)
             .draw()?;
         for (i, s) in self.series.iter().enumerate() {
-            let c = colour(i);
-            chart
-                .draw_series(LineSeries::new(s.points.iter().copied(), c.stroke_width(LINE)))?
-                .label(&s.label)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 36, y)], c.stroke_width(LINE + 1)));
+            chart.draw_series(LineSeries::new(s.points.iter().copied(), colour(i).stroke_width(LINE)))?;
         }
-        if let Some((v, label)) = &self.target {
-            let style = BLACK.stroke_width(LINE);
-            chart
-                .draw_series(DashedLineSeries::new([(x0, *v), (x1, *v)], 14, 10, style))?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 36, y)], style));
+        if let Some((v, _)) = &self.target {
+            chart.draw_series(DashedLineSeries::new([(x0, *v), (x1, *v)], 14, 10, BLACK.stroke_width(LINE)))?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font((FAMILY, LEGEND))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .margin(16)
-            .draw()?;
-        Ok(())
+        draw_column(&side, &self.legend(), 90)
     }
 }

@@ -24,19 +24,22 @@ const COLUMNS: [(&str, &str); 12] = [
     ("success", "success"),
 ];
 
+/// Decimals that give `x` about three significant digits (at most 4 decimals).
+fn decimals(x: f64) -> usize {
+    let a = x.abs();
+    if !a.is_finite() || a == 0.0 {
+        2
+    } else {
+        (2.0 - a.log10().floor()).clamp(0.0, 4.0) as usize
+    }
+}
+
 /// A number with about three significant digits.
 pub fn fmt_num(x: f64) -> String {
-    let a = x.abs();
-    if !x.is_finite() {
-        "—".into()
-    } else if a >= 100.0 {
-        format!("{x:.0}")
-    } else if a >= 10.0 {
-        format!("{x:.1}")
-    } else if a >= 1.0 || a == 0.0 {
-        format!("{x:.2}")
+    if x.is_finite() {
+        format!("{x:.*}", decimals(x))
     } else {
-        format!("{x:.3}")
+        "—".into()
     }
 }
 
@@ -45,7 +48,10 @@ fn cell(key: &str, s: Option<&Stat>) -> String {
     let Some(s) = s else { return "—".into() };
     match (COUNT_KEYS.contains(&key), s.mean, s.std) {
         (true, _, _) if s.n > 0 => format!("{:.0}/{}", s.sum.unwrap_or(0.0), s.n),
-        (false, Some(m), Some(sd)) => format!("{} ± {}", fmt_num(m), fmt_num(sd)),
+        (false, Some(m), Some(sd)) => {
+            let d = decimals(m); // the std at the mean's precision
+            format!("{m:.d$} ± {sd:.d$}")
+        }
         (false, Some(m), None) => fmt_num(m),
         _ => "—".into(),
     }

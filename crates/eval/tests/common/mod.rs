@@ -38,16 +38,17 @@ pub fn straight(v: f64, yaw: f64, x0: f64, y0: f64, secs: f64) -> Trace {
 
 /// A walking-like episode: speed ramps up in 0.4 s with a 4 Hz gait ripple, roll/pitch oscillate, the path bends
 /// sideways by `bend(x)` [m] (to go around an obstacle).
-pub fn walking(secs: f64, terrain: impl Fn(f64, f64) -> f64, bend: impl Fn(f64) -> f64) -> Trace {
+pub fn walking(secs: f64, phase: f64, terrain: impl Fn(f64, f64) -> f64, bend: impl Fn(f64) -> f64) -> Trace {
     let dt = 0.02;
     let n = (secs / dt).round() as usize + 1;
     let w = 2.0 * std::f64::consts::PI * 4.0;
     trace_from(dt, n, 0.0, |t| {
-        let v = 0.4 * (t / 0.4).min(1.0) + 0.03 * (w * t).sin();
+        let v = 0.4 * (t / (0.3 + phase)).min(1.0) + 0.03 * (w * t + phase * 9.0).sin();
         let x = 0.4 * (t - 0.2).max(0.0);
         let y = bend(x) + 0.01 * (0.5 * w * t).sin();
         let g = terrain(x, y);
-        [x, y, g + 0.12 + 0.003 * (w * t).sin(), 0.03 * (0.5 * w * t).sin(), 0.025 * (w * t).cos(), v, g]
+        let a = 1.0 + phase;
+        [x, y, g + 0.12 + 0.003 * (w * t).sin(), 0.03 * a * (0.5 * w * t + phase * 5.0).sin(), 0.025 * a * (w * t + phase * 3.0).cos(), v, g]
     })
 }
 
