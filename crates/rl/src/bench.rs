@@ -55,7 +55,13 @@ fn random_batch(n: usize, o: usize, a: usize, rng: &mut ChaCha8Rng) -> Batch {
     b
 }
 
-/// Times `shapes` back to back on `threads`; returns seconds per pass.
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Times `shapes` back to back on `threads`; returns the median seconds per pass over
+/// ~50 ms windows.
 pub fn time_shapes(shapes: &[GemmShape], threads: &Threads, min_s: f64) -> f64 {
     let size = |s: &GemmShape| (s.m * s.k, s.k * s.n, s.m * s.n);
     let bufs: Vec<_> = shapes
@@ -73,13 +79,16 @@ pub fn time_shapes(shapes: &[GemmShape], threads: &Threads, min_s: f64) -> f64 {
             }
         };
         pass(&mut bufs);
-        let t0 = Instant::now();
-        let mut reps = 0;
-        while t0.elapsed().as_secs_f64() < min_s || reps < 3 {
-            pass(&mut bufs);
-            reps += 1;
+        let (t0, mut windows) = (Instant::now(), Vec::new());
+        while t0.elapsed().as_secs_f64() < min_s || windows.len() < 3 {
+            let (tw, mut k) = (Instant::now(), 0);
+            while tw.elapsed().as_secs_f64() < 0.05 || k < 2 {
+                pass(&mut bufs);
+                k += 1;
+            }
+            windows.push(tw.elapsed().as_secs_f64() / k as f64);
         }
-        t0.elapsed().as_secs_f64() / reps as f64
+        median(&mut windows)
     })
 }
 
@@ -106,13 +115,17 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         sac.update(b);
     }
     let (_, shapes) = record_shapes(|| sac.update(&batches[0]));
-    let t0 = Instant::now();
-    let mut steps = 0;
-    while t0.elapsed().as_secs_f64() < seconds || steps < 5 {
-        sac.update(&batches[steps % batches.len()]);
-        steps += 1;
+    // Median over ~0.25 s windows: robust to other processes on a shared machine.
+    let (t0, mut steps, mut windows) = (Instant::now(), 0, Vec::new());
+    while t0.elapsed().as_secs_f64() < seconds || windows.len() < 3 {
+        let (tw, mut k) = (Instant::now(), 0);
+        while tw.elapsed().as_secs_f64() < 0.25 || k < 2 {
+            sac.update(&batches[steps % batches.len()]);
+            (steps, k) = (steps + 1, k + 1);
+        }
+        windows.push(tw.elapsed().as_secs_f64() / k as f64);
     }
-    let per_step = t0.elapsed().as_secs_f64() / steps as f64;
+    let per_step = median(&mut windows);
     let pool = Threads::new(threads)?;
     let floor = time_shapes(&shapes, &pool, (seconds / 3.0).max(0.2));
     let cube = [hexapod_nn::gemm::GemmShape { kind: hexapod_nn::gemm::GemmKind::Nt, m: 256, n: 256, k: 256 }];

@@ -10,6 +10,7 @@ pub mod bench;
 pub mod checkpoint;
 pub mod critic;
 pub mod env;
+pub mod export;
 pub mod nets;
 pub mod normalize;
 pub mod offpolicy;
@@ -22,6 +23,7 @@ pub mod td3;
 pub use bench::{bench_learner, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
+pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
 pub use nets::{ActorArch, BranchConfig};
 pub use normalize::RunningNorm;
 pub use offpolicy::{

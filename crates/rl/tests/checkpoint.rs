@@ -147,3 +147,31 @@ fn shape_mismatch_is_rejected_naming_the_tensor() {
     assert!(err.to_string().contains("qf1.l0.weight"), "{err}");
     std::fs::remove_file(&path).ok();
 }
+
+#[test]
+fn exported_policies_act_like_their_agents() {
+    use hexapod_rl::{ExportedPolicy, Policy, Ppo, PpoConfig};
+    let rb = random_replay();
+    let obs: Vec<f32> = rb.obs[..4 * O].to_vec();
+    let (mut want, mut got) = (vec![0.0; 4 * A], vec![0.0; 4 * A]);
+    let mut sac = Sac::new(sac_config(), O, A, 1).expect("sac");
+    train_sac(&mut sac, &rb, 20);
+    let path = tmp("policy-sac");
+    sac.export_policy(&path, serde_json::json!({"action_scale": "joint limits"})).expect("export");
+    let mut pol = ExportedPolicy::load(&path).expect("load");
+    sac.act_deterministic(&obs, 4, &mut want);
+    pol.act_deterministic(&obs, 4, &mut got);
+    assert_eq!(want, got);
+    assert_eq!(pol.meta.extra["action_scale"], "joint limits");
+
+    let mut ppo = Ppo::new(PpoConfig { num_steps: 8, ..PpoConfig::default() }, O, A, 1).expect("ppo");
+    ppo.obs_norm.update(&rb.obs[..100 * O], 100);
+    ppo.export_policy(&path, serde_json::Value::Null).expect("export");
+    let mut pol = ExportedPolicy::load(&path).expect("load");
+    ppo.act_deterministic(&obs, 4, &mut want);
+    pol.act_deterministic(&obs, 4, &mut got);
+    for (w, g) in want.iter().zip(&got) {
+        assert!((w - g).abs() < 1e-5, "{w} vs {g}");
+    }
+    std::fs::remove_file(&path).ok();
+}

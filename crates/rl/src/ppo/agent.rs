@@ -6,6 +6,7 @@
 use super::config::PpoConfig;
 use super::loss::{clipped_surrogate, gaussian_entropy, gaussian_log_prob, gaussian_log_prob_grad};
 use super::rollout::Rollout;
+use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::normalize::RunningNorm;
 use crate::offpolicy::Policy;
 use crate::RlError;
@@ -274,5 +275,52 @@ impl Policy for Ppo {
         let mu = self.actor.forward(&x, n, &mut self.caches[0]);
         out[..mu.len()].iter_mut().zip(mu).for_each(|(o, m)| *o = m.clamp(-1.0, 1.0));
         self.norm_buf = x;
+    }
+}
+
+impl Checkpoint for Ppo {
+    fn save(&self, w: &mut TensorWriter) {
+        w.network("actor", &self.actor);
+        w.f32("log_std", vec![self.log_std.len()], &self.log_std);
+        w.network("vf", &self.critic);
+        self.obs_norm.save(w);
+        for (name, opt) in ["actor_adam", "log_std_adam", "vf_adam"].iter().zip(&self.opt) {
+            w.adam(name, opt);
+        }
+        w.rng("ppo.rng", &self.rng);
+    }
+
+    fn load(&mut self, r: &TensorReader<'_>) -> Result<(), CheckpointError> {
+        r.network("actor", &mut self.actor)?;
+        r.f32("log_std", &[self.log_std.len()], &mut self.log_std)?;
+        r.network("vf", &mut self.critic)?;
+        self.obs_norm.load(r)?;
+        for (name, opt) in ["actor_adam", "log_std_adam", "vf_adam"].iter().zip(&mut self.opt) {
+            r.adam(name, opt)?;
+        }
+        self.rng = r.rng("ppo.rng")?;
+        Ok(())
+    }
+}
+
+impl Ppo {
+    /// Exports the mean network and observation statistics (see [`crate::export`]).
+    pub fn export_policy(
+        &self,
+        path: &std::path::Path,
+        extra: serde_json::Value,
+    ) -> Result<(), CheckpointError> {
+        let meta = crate::export::PolicyMeta {
+            format: crate::export::POLICY_FORMAT.into(),
+            algo: "ppo".into(),
+            head: crate::export::PolicyHead::Gaussian,
+            obs_dim: self.actor.in_dim(),
+            act_dim: self.act_dim,
+            actor: self.cfg.actor.clone(),
+            obs_norm: self.cfg.normalize_obs,
+            extra,
+        };
+        let norm = self.cfg.normalize_obs.then_some(&self.obs_norm);
+        crate::export::export_policy(path, &meta, &self.actor, norm)
     }
 }

@@ -199,3 +199,19 @@ impl PpoTrainer {
         }
     }
 }
+
+impl crate::checkpoint::Checkpoint for PpoTrainer {
+    /// Counters (the rollout is rebuilt from the env on resume).
+    fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
+        w.u64("trainer.counters", &[self.env_steps, self.iterations]);
+    }
+
+    fn load(
+        &mut self,
+        r: &crate::checkpoint::TensorReader<'_>,
+    ) -> Result<(), crate::checkpoint::CheckpointError> {
+        let c = r.u64("trainer.counters", 2)?;
+        (self.env_steps, self.iterations) = (c[0], c[1]);
+        Ok(())
+    }
+}

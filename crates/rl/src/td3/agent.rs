@@ -230,3 +230,24 @@ impl Checkpoint for Td3 {
         Ok(())
     }
 }
+
+impl Td3 {
+    /// Exports the actor alone (see [`crate::export`]); `extra` records the action mapping.
+    pub fn export_policy(
+        &self,
+        path: &std::path::Path,
+        extra: serde_json::Value,
+    ) -> Result<(), CheckpointError> {
+        let meta = crate::export::PolicyMeta {
+            format: crate::export::POLICY_FORMAT.into(),
+            algo: "td3".into(),
+            head: crate::export::PolicyHead::Tanh,
+            obs_dim: self.actor.in_dim(),
+            act_dim: self.act_dim,
+            actor: self.cfg.actor.clone(),
+            obs_norm: false,
+            extra,
+        };
+        crate::export::export_policy(path, &meta, &self.actor, None)
+    }
+}

@@ -1,0 +1,157 @@
+//! Policy export: the actor alone, with observation normalisation and metadata, for evaluation
+//! and deployment. A safetensors file holding `actor.*` tensors (per layer, `[out, in]`
+//! weights), optional `obs_norm.*`, and a `policy` metadata entry with [`PolicyMeta`] as JSON.
+
+use crate::checkpoint::{read_file, Checkpoint, CheckpointError, TensorReader, TensorWriter};
+use crate::nets::ActorArch;
+use crate::normalize::RunningNorm;
+use crate::offpolicy::Policy;
+use hexapod_nn::tanh_gaussian::mean_action_row;
+use hexapod_nn::{Activation, NetCache, Network};
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Format tag of exported policies.
+pub const POLICY_FORMAT: &str = "hexapod-policy/1";
+
+/// How the actor output becomes an action in `[-1, 1]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PolicyHead {
+    /// SAC: output `[μ ‖ h]` (2A), action `tanh μ`.
+    TanhGaussian,
+    /// TD3: output A with tanh activation, action = output.
+    Tanh,
+    /// PPO: output μ (A), action `clip(μ, −1, 1)`.
+    Gaussian,
+}
+
+/// Metadata stored with an exported policy.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolicyMeta {
+    /// [`POLICY_FORMAT`].
+    pub format: String,
+    /// Algorithm that trained it (`sac`, `td3`, `ppo`).
+    pub algo: String,
+    /// Output head.
+    pub head: PolicyHead,
+    /// Observation width.
+    pub obs_dim: usize,
+    /// Action width.
+    pub act_dim: usize,
+    /// Actor architecture.
+    pub actor: ActorArch,
+    /// Whether `obs_norm.*` tensors are present and applied.
+    pub obs_norm: bool,
+    /// Action mapping and anything else the environment adapter records (joint order, scales).
+    pub extra: serde_json::Value,
+}
+
+impl PolicyHead {
+    fn out_dim(self, act_dim: usize) -> usize {
+        if self == Self::TanhGaussian {
+            2 * act_dim
+        } else {
+            act_dim
+        }
+    }
+
+    fn activation(self) -> Activation {
+        if self == Self::Tanh {
+            Activation::Tanh
+        } else {
+            Activation::Identity
+        }
+    }
+}
+
+/// Writes the policy file atomically.
+pub fn export_policy(
+    path: &Path,
+    meta: &PolicyMeta,
+    actor: &Network,
+    norm: Option<&RunningNorm>,
+) -> Result<(), CheckpointError> {
+    let mut w = TensorWriter::default();
+    w.network("actor", actor);
+    if let Some(n) = norm {
+        n.save(&mut w);
+    }
+    let json = serde_json::to_string(meta).map_err(|e| CheckpointError::Metadata(e.to_string()))?;
+    w.metadata.insert("policy".into(), json);
+    w.write_atomic(path)
+}
+
+/// A loaded policy, ready to act.
+#[derive(Debug)]
+pub struct ExportedPolicy {
+    /// Metadata.
+    pub meta: PolicyMeta,
+    /// Actor.
+    pub actor: Network,
+    /// Observation statistics, if any.
+    pub norm: Option<RunningNorm>,
+    cache: NetCache,
+    buf: Vec<f32>,
+}
+
+impl ExportedPolicy {
+    /// Loads and validates a policy file.
+    pub fn load(path: &Path) -> Result<Self, CheckpointError> {
+        let bytes = read_file(path)?;
+        let r = TensorReader::new(&bytes)?;
+        let json = r
+            .metadata()
+            .get("policy")
+            .ok_or_else(|| CheckpointError::Metadata("no `policy` entry".into()))?;
+        let meta: PolicyMeta =
+            serde_json::from_str(json).map_err(|e| CheckpointError::Metadata(e.to_string()))?;
+        if meta.format != POLICY_FORMAT {
+            return Err(CheckpointError::Metadata(format!(
+                "format `{}`, expected `{POLICY_FORMAT}`",
+                meta.format
+            )));
+        }
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+        let out = meta.head.out_dim(meta.act_dim);
+        let mut actor = meta
+            .actor
+            .build(meta.obs_dim, out, meta.head.activation(), &mut rng)
+            .map_err(|e| CheckpointError::Metadata(e.to_string()))?;
+        r.network("actor", &mut actor)?;
+        let norm = if meta.obs_norm {
+            let mut n = RunningNorm::new(meta.obs_dim, 10.0);
+            n.load(&r)?;
+            Some(n)
+        } else {
+            None
+        };
+        Ok(Self { cache: actor.cache(1), buf: Vec::new(), actor, norm, meta })
+    }
+}
+
+impl Policy for ExportedPolicy {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        let (d, a) = (self.meta.obs_dim, self.meta.act_dim);
+        if self.cache.batch() < n {
+            self.cache = self.actor.cache(n);
+        }
+        self.buf.resize(n * d, 0.0);
+        match &self.norm {
+            Some(norm) => norm.apply(obs, n, &mut self.buf),
+            None => self.buf.copy_from_slice(&obs[..n * d]),
+        }
+        let y = self.actor.forward(&self.buf, n, &mut self.cache);
+        let w = self.meta.head.out_dim(a);
+        for i in 0..n {
+            let (row, o) = (&y[i * w..(i + 1) * w], &mut out[i * a..(i + 1) * a]);
+            match self.meta.head {
+                PolicyHead::TanhGaussian => mean_action_row(row, o),
+                PolicyHead::Tanh => o.copy_from_slice(row),
+                PolicyHead::Gaussian => o.iter_mut().zip(row).for_each(|(o, m)| *o = m.clamp(-1.0, 1.0)),
+            }
+        }
+    }
+}
