@@ -91,6 +91,13 @@ struct SendPtr(*mut f32);
 unsafe impl Send for SendPtr {}
 unsafe impl Sync for SendPtr {}
 
+impl SendPtr {
+    /// The pointer (a method call makes closures capture the whole `Send` wrapper).
+    fn get(self) -> *mut f32 {
+        self.0
+    }
+}
+
 /// One strided operand description.
 #[derive(Clone, Copy)]
 struct Strides {
@@ -179,7 +186,6 @@ fn sgemm(
     let cp = SendPtr(c.as_mut_ptr());
     let (ap, bp) = (a.as_ptr() as usize, b.as_ptr() as usize);
     let run = |i0: usize, i1: usize, j0: usize, j1: usize| {
-        let cp = cp;
         // SAFETY: bounds were asserted by the public callers (slice lengths cover m,k,n with
         // the given strides); blocks [i0,i1)x[j0,j1) of C are disjoint between calls.
         unsafe {
@@ -195,7 +201,7 @@ fn sgemm(
                 sb.rs,
                 sb.cs,
                 beta,
-                cp.0.offset(i0 as isize * sc.rs + j0 as isize * sc.cs),
+                cp.get().offset(i0 as isize * sc.rs + j0 as isize * sc.cs),
                 sc.rs,
                 sc.cs,
             )

@@ -11,6 +11,9 @@
 //! All buffers are allocated once per maximum batch size ([`Network::cache`]); forward and
 //! backward passes do not allocate.
 
+// Index loops over several parallel row-major buffers read clearer than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 pub mod activation;
 pub mod gemm;
 pub mod mlp;

@@ -170,6 +170,28 @@ impl Network {
         }
     }
 
+    /// Per-layer tensors as `(name, shape, range in params)`: `l{i}.weight` `[out, in]`,
+    /// `l{i}.bias` `[out]` (plain), prefixed `branch{k}.` / `trunk.` when branched.
+    pub fn named_tensors(&self) -> Vec<(String, Vec<usize>, Range<usize>)> {
+        let named: Vec<(String, &Mlp)> = match &self.arch {
+            Arch::Plain(m) => vec![(String::new(), m)],
+            Arch::Branched { branches, trunk } => branches
+                .iter()
+                .enumerate()
+                .map(|(k, b)| (format!("branch{k}."), &b.mlp))
+                .chain([("trunk.".to_string(), trunk)])
+                .collect(),
+        };
+        let mut out = Vec::new();
+        for (prefix, m) in named {
+            for (i, l) in m.layers().iter().enumerate() {
+                out.push((format!("{prefix}l{i}.weight"), vec![l.out, l.inp], l.w..l.b));
+                out.push((format!("{prefix}l{i}.bias"), vec![l.out], l.b..l.b + l.out));
+            }
+        }
+        out
+    }
+
     /// The architecture.
     pub fn arch(&self) -> &Arch {
         &self.arch

@@ -1,4 +1,5 @@
 //! Finite-difference checks of every backward pass in the engine.
+#![allow(clippy::needless_range_loop, clippy::single_range_in_vec_init)]
 
 use hexapod_nn::tanh_gaussian::{backward_row, sample_row};
 use hexapod_nn::{Activation, NetSpec, Network};

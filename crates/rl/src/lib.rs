@@ -6,6 +6,10 @@
 //! functions driven in chunks by the caller ([`OffPolicyTrainer::run`], [`ppo::PpoTrainer`]),
 //! with a hook receiving episode ends and per-update losses.
 
+// Index loops over several parallel row-major buffers read clearer than zipped iterators;
+// one-element lists of column ranges are the branch-input API, not a typo.
+#![allow(clippy::needless_range_loop, clippy::single_range_in_vec_init)]
+
 pub mod bench;
 pub mod checkpoint;
 pub mod critic;

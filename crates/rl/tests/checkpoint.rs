@@ -1,4 +1,5 @@
 //! Determinism and checkpoint round trips.
+#![allow(clippy::needless_range_loop, clippy::single_range_in_vec_init)]
 
 use hexapod_rl::checkpoint::{load, save, CheckpointError};
 use hexapod_rl::{ActorArch, Batch, ReplayBuffer, ReplayConfig, Sac, SacConfig, Td3, Td3Config};

@@ -43,6 +43,7 @@ pub fn clipped_surrogate(logp: f32, logp_old: f32, adv: f32, clip: f32) -> (f32,
 /// `δ_t = r_t + γ(1 − d_t)V_{t+1} − V_t`, `Â_t = δ_t + γλ(1 − d_t)Â_{t+1}`, returns
 /// `R_t = Â_t + V_t`. `d_t` = 1 where the episode ended at step t (a truncation's bootstrap
 /// value is folded into `r_t` by the caller); `v_last` is `V(s_T)` after the slice.
+#[allow(clippy::too_many_arguments)] // the formula's inputs, each a named slice or scalar
 pub fn gae(
     rew: &[f32],
     val: &[f32],

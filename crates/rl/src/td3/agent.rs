@@ -157,7 +157,7 @@ impl Td3 {
         let critic = self.critics.fit(&self.y[..b.n]);
         self.updates += 1;
         let mut actor_loss = None;
-        if self.updates % self.cfg.policy_delay.max(1) == 0 {
+        if self.updates.is_multiple_of(self.cfg.policy_delay.max(1)) {
             actor_loss = Some(self.actor_step(&b.obs, b.n));
             self.critics.update_targets(self.cfg.tau);
             polyak(&mut self.actor_target.params, &self.actor.params, self.cfg.tau);
