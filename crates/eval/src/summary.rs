@@ -69,7 +69,14 @@ fn stat(values: &[Option<f64>], is_count: bool) -> Stat {
         }
         _ => None,
     };
-    Stat { n, missing: values.len() - n, mean: m, std, ci95, sum: is_count.then(|| x.iter().fold(0.0, |a, b| a + b)) }
+    Stat {
+        n,
+        missing: values.len() - n,
+        mean: m,
+        std,
+        ci95,
+        sum: is_count.then(|| x.iter().fold(0.0, |a, b| a + b)),
+    }
 }
 
 /// The eval JSON: `{ task, seed, policy, controller, params, episodes: [...], summary: {...} }`.
@@ -95,7 +102,13 @@ pub struct EvalFile {
 
 impl EvalFile {
     /// Builds the file, computing the summary from `episodes`.
-    pub fn new(task: Task, seed: u64, policy: impl Into<String>, params: MetricParams, episodes: Vec<EpisodeMetrics>) -> Result<Self> {
+    pub fn new(
+        task: Task,
+        seed: u64,
+        policy: impl Into<String>,
+        params: MetricParams,
+        episodes: Vec<EpisodeMetrics>,
+    ) -> Result<Self> {
         let summary = summarise(&episodes)?;
         Ok(Self { task, seed, policy: policy.into(), controller: None, params, episodes, summary })
     }

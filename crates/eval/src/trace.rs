@@ -159,7 +159,16 @@ impl Trace {
 /// The CSV header, units in the names.
 pub fn header() -> Vec<String> {
     let mut h: Vec<String> = [
-        "t_s", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "speed_mps", "vert_acc_mps2", "ground_z_m",
+        "t_s",
+        "x_m",
+        "y_m",
+        "z_m",
+        "roll_rad",
+        "pitch_rad",
+        "yaw_rad",
+        "speed_mps",
+        "vert_acc_mps2",
+        "ground_z_m",
     ]
     .iter()
     .map(|s| s.to_string())
@@ -209,7 +218,8 @@ fn parse_row(line: &str) -> std::result::Result<TraceRow, String> {
 }
 
 fn parse_meta(line: &str) -> std::result::Result<Trace, String> {
-    let body = line.strip_prefix('#').map(str::trim).ok_or("first line must be the `# hexapod-trace` line")?;
+    let body =
+        line.strip_prefix('#').map(str::trim).ok_or("first line must be the `# hexapod-trace` line")?;
     let mut parts = body.split(';').map(str::trim);
     if parts.next() != Some(MAGIC) {
         return Err(format!("first line must start with `# {MAGIC}`"));

@@ -51,7 +51,8 @@ fn speed_ramp_has_known_time_to_target() {
     let t_smooth = time_to_target_s(&tr, 0.05, 1.0, 0.25).expect("reached");
     assert!((t_smooth - 1.18).abs() < 0.021, "{t_smooth}");
     // never holds for 1 s: leaves the band again after 0.5 s
-    let dip = trace_from(0.02, 251, 0.0, |t| [0.0, 0.0, 0.12, 0.0, 0.0, if t < 0.5 { 0.4 } else { 0.2 }, 0.0]);
+    let dip =
+        trace_from(0.02, 251, 0.0, |t| [0.0, 0.0, 0.12, 0.0, 0.0, if t < 0.5 { 0.4 } else { 0.2 }, 0.0]);
     assert_eq!(time_to_target_s(&dip, 0.05, 1.0, 0.0), None);
 }
 
@@ -59,7 +60,9 @@ fn speed_ramp_has_known_time_to_target() {
 fn sinusoidal_roll_has_known_std() {
     // roll = 0.05 sin(2π·2t) over 4 s (8 whole periods, 25 samples each): std = 0.05/√2; pitch 0.02 cos → 0.02/√2.
     let w = 2.0 * std::f64::consts::PI * 2.0;
-    let tr = trace_from(0.02, 200, 0.0, |t| [0.4 * t, 0.0, 0.12, 0.05 * (w * t).sin(), 0.02 * (w * t).cos(), 0.4, 0.0]);
+    let tr = trace_from(0.02, 200, 0.0, |t| {
+        [0.4 * t, 0.0, 0.12, 0.05 * (w * t).sin(), 0.02 * (w * t).cos(), 0.4, 0.0]
+    });
     assert!((roll_std_rad(&tr) - 0.05 / 2f64.sqrt()).abs() < 1e-12);
     assert!((pitch_std_rad(&tr) - 0.02 / 2f64.sqrt()).abs() < 1e-12);
 }

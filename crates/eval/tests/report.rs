@@ -16,7 +16,8 @@ fn curves(algo: &str, top: f64, seeds: u64) -> AlgoCurves {
             let points = (0..300)
                 .map(|k| {
                     let step = k as f64 * 10_000.0 + s as f64 * 3_000.0;
-                    let noise = 40.0 * ((k as f64 * 1.7 + s as f64).sin()) + 60.0 * (s as f64 - 1.0) * (k as f64 / 300.0);
+                    let noise = 40.0 * ((k as f64 * 1.7 + s as f64).sin())
+                        + 60.0 * (s as f64 - 1.0) * (k as f64 / 300.0);
                     (step, top * (1.0 - (-step / 8e5).exp()) + noise - 100.0)
                 })
                 .collect();
@@ -31,7 +32,11 @@ fn run(label: &str, phase: f64, task: Task, obstacle: Obstacle, bend: impl Fn(f6
         match obstacle {
             Obstacle::Pit { centre, rim_radius } => {
                 let d = (x - centre[0]).hypot(y - centre[1]);
-                if d < rim_radius { -0.25 * (1.0 - (d / rim_radius).powi(2)) } else { rough(x, y) * 0.3 }
+                if d < rim_radius {
+                    -0.25 * (1.0 - (d / rim_radius).powi(2))
+                } else {
+                    rough(x, y) * 0.3
+                }
             }
             Obstacle::Hill { centre, base_radius, height } => {
                 let d = (x - centre[0]).hypot(y - centre[1]);
@@ -74,8 +79,14 @@ fn report_writes_every_figure_non_empty() {
         .unwrap_or_else(|| std::env::temp_dir().join(format!("h-eval-report-{}", std::process::id())));
     let written = write_report(&inputs, &dir).expect("report");
     let stems = [
-        "fig08_training", "fig09_speed", "fig10_vertical_acc", "fig11_roll", "fig12_pitch", "fig13_path_walk",
-        "fig14_path_pit", "fig15_path_slope",
+        "fig08_training",
+        "fig09_speed",
+        "fig10_vertical_acc",
+        "fig11_roll",
+        "fig12_pitch",
+        "fig13_path_walk",
+        "fig14_path_pit",
+        "fig15_path_slope",
     ];
     for stem in stems {
         for ext in ["png", "svg"] {
@@ -88,7 +99,11 @@ fn report_writes_every_figure_non_empty() {
     let md = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
     assert!(md.contains("| **paper** |") && md.contains("![fig14_path_pit.png](fig14_path_pit.png)"));
     assert!(md.contains("0.033"), "paper's walk roll std in the table");
-    let leftovers: Vec<_> = std::fs::read_dir(&dir).expect("dir").flatten().filter(|e| e.file_name().to_string_lossy().contains(".tmp-")).collect();
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .expect("dir")
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
     assert!(leftovers.is_empty(), "temporary files left behind");
     if std::env::var_os("HEXAPOD_EVAL_REPORT_DIR").is_none() {
         let _ = std::fs::remove_dir_all(dir);

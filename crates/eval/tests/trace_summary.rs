@@ -11,7 +11,8 @@ use hexapod_eval::{episode_metrics, summarise, EvalError, EvalFile, MetricParams
 #[test]
 fn trace_csv_round_trips_exactly() {
     let w = 7.3;
-    let mut tr = trace_from(0.02, 50, 0.3, |t| [0.1 + t / 3.0, (w * t).sin(), 0.12, 1e-7 * t, -0.02, 0.4 * t, 0.01]);
+    let mut tr =
+        trace_from(0.02, 50, 0.3, |t| [0.1 + t / 3.0, (w * t).sin(), 0.12, 1e-7 * t, -0.02, 0.4 * t, 0.01]);
     tr.fell = true;
     tr.rows[3].joints[17] = -1.234_567_890_123;
     let dir = std::env::temp_dir().join(format!("h-eval-trace-{}", std::process::id()));
@@ -21,7 +22,9 @@ fn trace_csv_round_trips_exactly() {
     assert_eq!(back, tr);
     let text = std::fs::read_to_string(&path).expect("text");
     let header = text.lines().nth(1).expect("header");
-    assert!(header.starts_with("t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,speed_mps,vert_acc_mps2,ground_z_m,foot0_x_m"));
+    assert!(header.starts_with(
+        "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,speed_mps,vert_acc_mps2,ground_z_m,foot0_x_m"
+    ));
     assert!(header.ends_with("q17_rad"));
     let _ = std::fs::remove_dir_all(dir);
 }
@@ -46,7 +49,9 @@ fn summary_has_mean_std_interval_and_sums() {
     let pit = Obstacle::Pit { centre: [1.5, 0.45], rim_radius: 0.4 };
     let eps: Vec<_> = [0.3, 0.4, 0.5]
         .iter()
-        .map(|&v| episode_metrics(&straight(v, 0.0, 0.0, 0.0, 8.0), &pit, Task::AvoidPit, &p).expect("metrics"))
+        .map(|&v| {
+            episode_metrics(&straight(v, 0.0, 0.0, 0.0, 8.0), &pit, Task::AvoidPit, &p).expect("metrics")
+        })
         .collect();
     let s = summarise(&eps).expect("summary");
     let speed = &s["mean_speed_mps"];
@@ -67,7 +72,8 @@ fn summary_has_mean_std_interval_and_sums() {
 #[test]
 fn eval_json_has_episodes_summary_and_metadata() {
     let p = MetricParams::default();
-    let ep = episode_metrics(&straight(0.4, 0.0, 0.0, 0.0, 4.0), &Obstacle::None, Task::Walk, &p).expect("metrics");
+    let ep = episode_metrics(&straight(0.4, 0.0, 0.0, 0.0, 4.0), &Obstacle::None, Task::Walk, &p)
+        .expect("metrics");
     let file = EvalFile::new(Task::Walk, 7, "policies/sac_walk", p, vec![ep]).expect("file");
     let json = serde_json::to_value(&file).expect("json");
     for key in ["task", "seed", "policy", "episodes", "summary", "params"] {
@@ -88,7 +94,8 @@ fn paper_results_load_and_name_real_keys() {
     let paper = PaperResults::load().expect("paper data");
     assert!(paper.source.contains("Actuators 2023"));
     let p = MetricParams::default();
-    let ep = episode_metrics(&straight(0.4, 0.0, 0.0, 0.0, 1.0), &Obstacle::None, Task::Walk, &p).expect("metrics");
+    let ep = episode_metrics(&straight(0.4, 0.0, 0.0, 0.0, 1.0), &Obstacle::None, Task::Walk, &p)
+        .expect("metrics");
     let keys = serde_json::to_value(ep).expect("json");
     for r in &paper.results {
         assert!(keys.get(&r.key).is_some(), "paper key `{}` is not an episode metric", r.key);

@@ -126,12 +126,18 @@ impl Figure for TrainingCurves {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let (w, _) = root.dim_in_pixel();
         let (plot, side) = root.split_horizontally(w.saturating_sub(self.legend_width()));
-        let bands: Vec<(usize, &AlgoCurves, Vec<BandPoint>)> =
-            self.algos.iter().enumerate().map(|(i, a)| (i, a, band(a))).filter(|(_, _, b)| !b.is_empty()).collect();
+        let bands: Vec<(usize, &AlgoCurves, Vec<BandPoint>)> = self
+            .algos
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (i, a, band(a)))
+            .filter(|(_, _, b)| !b.is_empty())
+            .collect();
         let all = bands.iter().flat_map(|(_, _, b)| b.iter());
-        let (x0, x1, y0, y1) = all.fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |r, p| {
-            (r.0.min(p.step), r.1.max(p.step), r.2.min(p.low), r.3.max(p.high))
-        });
+        let (x0, x1, y0, y1) = all
+            .fold((f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY), |r, p| {
+                (r.0.min(p.step), r.1.max(p.step), r.2.min(p.low), r.3.max(p.high))
+            });
         let (x0, x1) = if x0 < x1 { (x0.min(0.0), x1) } else { (0.0, 1.0) };
         let pad = if y1 > y0 { 0.05 * (y1 - y0) } else { 1.0 };
         let (y0, y1) = if y0.is_finite() { (y0 - pad, y1 + pad) } else { (0.0, 1.0) };

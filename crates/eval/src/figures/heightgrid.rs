@@ -66,7 +66,10 @@ impl HeightGrid {
             )));
         }
         if !(self.half_x > 0.0 && self.half_y > 0.0 && self.half_x.is_finite() && self.half_y.is_finite()) {
-            return Err(EvalError::Input(format!("height grid half sizes must be > 0, got {} × {}", self.half_x, self.half_y)));
+            return Err(EvalError::Input(format!(
+                "height grid half sizes must be > 0, got {} × {}",
+                self.half_x, self.half_y
+            )));
         }
         if let Some(k) = self.z.iter().position(|v| !v.is_finite()) {
             return Err(EvalError::Input(format!("height grid value {k} is not finite")));

@@ -36,7 +36,11 @@ pub fn column_width(labels: impl Iterator<Item = usize>) -> u32 {
 }
 
 /// Draws the entries top-down in `area`, starting `top` px from its top.
-pub fn draw_column<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &[Entry], top: i32) -> DrawResult<DB> {
+pub fn draw_column<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+    top: i32,
+) -> DrawResult<DB> {
     let row = (LEGEND as f64 * 1.5) as i32;
     let text = TextStyle::from((FAMILY, LEGEND).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
     for (k, e) in entries.iter().enumerate() {
@@ -45,7 +49,10 @@ pub fn draw_column<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &
         match e.icon {
             Icon::Line => area.draw(&PathElement::new(line, e.colour.stroke_width(LINE + 1)))?,
             Icon::Band => {
-                area.draw(&Rectangle::new([(x, y - 10), (x + LEGEND_ICON, y + 10)], e.colour.mix(0.25).filled()))?;
+                area.draw(&Rectangle::new(
+                    [(x, y - 10), (x + LEGEND_ICON, y + 10)],
+                    e.colour.mix(0.25).filled(),
+                ))?;
                 area.draw(&PathElement::new(line, e.colour.stroke_width(LINE + 1)))?;
             }
             Icon::Dashed => {

@@ -2,9 +2,9 @@
 //! terrain maps with the path over them (Figs. 13–15).
 
 mod contour;
+mod curves;
 mod heightgrid;
 mod legend;
-mod curves;
 mod render;
 mod style;
 mod terrain;
@@ -12,8 +12,8 @@ mod timeseries;
 
 pub use contour::{contour_segments, nice_levels};
 pub use curves::{band, AlgoCurves, BandPoint, SeedCurve, TrainingCurves};
-pub use render::{render, Figure};
-pub use legend::{Entry, Icon};
 pub use heightgrid::{DisplayGrid, HeightGrid};
+pub use legend::{Entry, Icon};
+pub use render::{render, Figure};
 pub use terrain::{LabelledPath, TerrainMap};
 pub use timeseries::{Quantity, Series, TimeSeries};

@@ -21,7 +21,8 @@ const BAR_W: u32 = 240;
 /// Height of the title band [px].
 const TITLE_H: u32 = 70;
 /// Path colours: strong against the earth colour map.
-const PATH_COLOURS: [RGBColor; 4] = [RGBColor(200, 0, 160), RGBColor(230, 60, 0), RGBColor(20, 20, 20), RGBColor(255, 215, 0)];
+const PATH_COLOURS: [RGBColor; 4] =
+    [RGBColor(200, 0, 160), RGBColor(230, 60, 0), RGBColor(20, 20, 20), RGBColor(255, 215, 0)];
 
 /// A labelled path of the torso (centre of mass) in world (x, y) [m].
 #[derive(Debug, Clone, PartialEq)]
@@ -88,8 +89,11 @@ impl TerrainMap {
     fn draw_map<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let (x0, x1, y0, y1) = self.grid.extent();
         let (zlo, zhi) = self.z_limits();
-        let mut chart =
-            ChartBuilder::on(area).margin(20).x_label_area_size(90).y_label_area_size(120).build_cartesian_2d(x0..x1, y0..y1)?;
+        let mut chart = ChartBuilder::on(area)
+            .margin(20)
+            .x_label_area_size(90)
+            .y_label_area_size(120)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
         chart
             .configure_mesh()
             .disable_mesh()
@@ -109,7 +113,11 @@ impl TerrainMap {
         let (xs, ys) = (d.xs(), d.ys());
         for level in nice_levels(zlo, zhi, 8) {
             // dark lines on the light end of the colour map, light ones on the dark end
-            let shade = if (level - zlo) / (zhi - zlo) > 0.4 { RGBColor(30, 30, 30).mix(0.45) } else { WHITE.mix(0.5) };
+            let shade = if (level - zlo) / (zhi - zlo) > 0.4 {
+                RGBColor(30, 30, 30).mix(0.45)
+            } else {
+                WHITE.mix(0.5)
+            };
             let contour_style = shade.stroke_width(1);
             let segs = contour_segments(&d.z, &xs, &ys, level);
             chart.draw_series(segs.into_iter().map(|s| PathElement::new(s.to_vec(), contour_style)))?;
@@ -130,7 +138,11 @@ impl TerrainMap {
 
     fn draw_obstacle<DB: DrawingBackend>(
         &self,
-        chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+        chart: &mut ChartContext<
+            '_,
+            DB,
+            Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+        >,
     ) -> DrawResult<DB> {
         let Some((c, r)) = self.obstacle.footprint() else { return Ok(()) };
         let label = if matches!(self.obstacle, Obstacle::Pit { .. }) { "pit rim" } else { "hill base" };
@@ -151,7 +163,11 @@ impl TerrainMap {
 
     fn draw_paths<DB: DrawingBackend>(
         &self,
-        chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+        chart: &mut ChartContext<
+            '_,
+            DB,
+            Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+        >,
     ) -> DrawResult<DB> {
         for (i, p) in self.paths.iter().enumerate() {
             let c = PATH_COLOURS[i % PATH_COLOURS.len()];
@@ -163,8 +179,11 @@ impl TerrainMap {
                 .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], c.stroke_width(5)));
         }
         // start and end markers on top of every path, in the legend once
-        let ends: Vec<((f64, f64), (f64, f64))> =
-            self.paths.iter().filter_map(|p| Some(((*p.points.first()?).into(), (*p.points.last()?).into()))).collect();
+        let ends: Vec<((f64, f64), (f64, f64))> = self
+            .paths
+            .iter()
+            .filter_map(|p| Some(((*p.points.first()?).into(), (*p.points.last()?).into())))
+            .collect();
         if ends.is_empty() {
             return Ok(());
         }

@@ -87,7 +87,12 @@ pub struct EpisodeMetrics {
 
 /// Every metric of one episode. Errors if the trace is unusable or the obstacle does not fit the task
 /// (`avoid-pit` needs a pit, `avoid-slope` a hill).
-pub fn episode_metrics(trace: &Trace, obstacle: &Obstacle, task: Task, p: &MetricParams) -> Result<EpisodeMetrics> {
+pub fn episode_metrics(
+    trace: &Trace,
+    obstacle: &Obstacle,
+    task: Task,
+    p: &MetricParams,
+) -> Result<EpisodeMetrics> {
     trace.validate()?;
     let fits = match task {
         Task::Walk => true,
@@ -95,7 +100,10 @@ pub fn episode_metrics(trace: &Trace, obstacle: &Obstacle, task: Task, p: &Metri
         Task::AvoidSlope => matches!(obstacle, Obstacle::Hill { .. }),
     };
     if !fits {
-        return Err(EvalError::Input(format!("task `{}` cannot be scored against {obstacle:?}", task.name())));
+        return Err(EvalError::Input(format!(
+            "task `{}` cannot be scored against {obstacle:?}",
+            task.name()
+        )));
     }
     let (first, last) = (&trace.rows[0], &trace.rows[trace.rows.len() - 1]);
     let mut m = EpisodeMetrics {
@@ -130,7 +138,9 @@ pub fn success(task: Task, m: &EpisodeMetrics, p: &MetricParams) -> bool {
     let passed = m.passed_obstacle == Some(true);
     match task {
         Task::Walk => {
-            upright && m.speed_error_mps <= p.walk_speed_error_max_mps && m.lateral_deviation_max_m <= p.walk_lateral_max_m
+            upright
+                && m.speed_error_mps <= p.walk_speed_error_max_mps
+                && m.lateral_deviation_max_m <= p.walk_lateral_max_m
         }
         Task::AvoidPit => upright && m.pit_entries == 0 && passed,
         Task::AvoidSlope => upright && !m.hill_climbed && passed,

@@ -57,7 +57,12 @@ pub fn distance_m(trace: &Trace) -> f64 {
 /// was "detected".
 pub fn evasion_onset_m(trace: &Trace, lateral_m: f64) -> Option<f64> {
     let frame = trace.start_frame()?;
-    trace.rows.iter().map(|r| frame.to_local([r.pos[0], r.pos[1]])).find(|p| p[1].abs() > lateral_m).map(|p| p[0])
+    trace
+        .rows
+        .iter()
+        .map(|r| frame.to_local([r.pos[0], r.pos[1]]))
+        .find(|p| p[1].abs() > lateral_m)
+        .map(|p| p[0])
 }
 
 /// Standard deviation of the roll angle about its mean [rad] (population form, see [`crate::stats`]).

@@ -10,7 +10,9 @@ pub fn pit_entries(trace: &Trace, obstacle: &Obstacle) -> u32 {
     if !matches!(obstacle, Obstacle::Pit { .. }) {
         return 0;
     }
-    let inside = |r: &TraceRow| obstacle.contains([r.pos[0], r.pos[1]]) || r.feet_xy.iter().any(|f| obstacle.contains(*f));
+    let inside = |r: &TraceRow| {
+        obstacle.contains([r.pos[0], r.pos[1]]) || r.feet_xy.iter().any(|f| obstacle.contains(*f))
+    };
     let mut was_inside = false;
     let mut entries = 0;
     for row in &trace.rows {

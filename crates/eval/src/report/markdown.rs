@@ -84,7 +84,9 @@ pub fn comparison_table(task: Task, runs: &[&EvalRun], paper: &PaperResults) -> 
     }
     let cells: Vec<String> = cols
         .iter()
-        .map(|(k, _)| paper.get(task, k).map(|r| PaperResults::display(r).replace(&format!(" {}", r.unit), "")))
+        .map(|(k, _)| {
+            paper.get(task, k).map(|r| PaperResults::display(r).replace(&format!(" {}", r.unit), ""))
+        })
         .map(|c| c.unwrap_or_else(|| "—".into()))
         .collect();
     let _ = writeln!(out, "| **paper** | — | {} |", cells.join(" | "));
@@ -93,18 +95,32 @@ pub fn comparison_table(task: Task, runs: &[&EvalRun], paper: &PaperResults) -> 
 
 /// Every key of one run: n, missing, mean, std, 95 % interval, sum.
 pub fn full_table(run: &EvalRun) -> String {
-    let mut out = String::from("| key | n | missing | mean | std | 95 % interval | sum |\n|---|---:|---:|---:|---:|---:|---:|\n");
+    let mut out = String::from(
+        "| key | n | missing | mean | std | 95 % interval | sum |\n|---|---:|---:|---:|---:|---:|---:|\n",
+    );
     for (key, s) in &run.eval.summary {
         let opt = |v: Option<f64>| v.map(fmt_num).unwrap_or_else(|| "—".into());
-        let ci = s.ci95.map(|[a, b]| format!("[{}, {}]", fmt_num(a), fmt_num(b))).unwrap_or_else(|| "—".into());
-        let _ = writeln!(out, "| `{key}` | {} | {} | {} | {} | {ci} | {} |", s.n, s.missing, opt(s.mean), opt(s.std), opt(s.sum));
+        let ci =
+            s.ci95.map(|[a, b]| format!("[{}, {}]", fmt_num(a), fmt_num(b))).unwrap_or_else(|| "—".into());
+        let _ = writeln!(
+            out,
+            "| `{key}` | {} | {} | {} | {} | {ci} | {} |",
+            s.n,
+            s.missing,
+            opt(s.mean),
+            opt(s.std),
+            opt(s.sum)
+        );
     }
     out
 }
 
 /// The whole page; `figures` are the file names (relative to the page) of the PNGs written.
 pub fn report_markdown(inputs: &ReportInputs, figures: &[String], paper: &PaperResults) -> String {
-    let mut out = format!("# {}\n\n", if inputs.title.is_empty() { "Hexapod evaluation report" } else { &inputs.title });
+    let mut out = format!(
+        "# {}\n\n",
+        if inputs.title.is_empty() { "Hexapod evaluation report" } else { &inputs.title }
+    );
     out.push_str("## Our numbers next to the paper's\n\n");
     out.push_str(
         "Cells are mean ± sample std over episodes (counts: sum/episodes). Paper values: ≈ an approximate reading \
@@ -125,14 +141,28 @@ pub fn report_markdown(inputs: &ReportInputs, figures: &[String], paper: &PaperR
     }
     out.push_str("## Every statistic of every run\n\n");
     for run in &inputs.runs {
-        let _ = writeln!(out, "### {} on `{}` (seed {}, policy `{}`)\n", run.label, run.eval.task.name(), run.eval.seed, run.eval.policy);
+        let _ = writeln!(
+            out,
+            "### {} on `{}` (seed {}, policy `{}`)\n",
+            run.label,
+            run.eval.task.name(),
+            run.eval.seed,
+            run.eval.policy
+        );
         out.push_str(&full_table(run));
         out.push('\n');
     }
     let _ = writeln!(out, "## Source of the paper's numbers\n\n{}\n", paper.source);
     for r in &paper.results {
         let note = r.note.as_deref().map(|n| format!(" — {n}")).unwrap_or_default();
-        let _ = writeln!(out, "- `{}` `{}`: {} ({}){note}", r.task.name(), r.key, PaperResults::display(r), r.location);
+        let _ = writeln!(
+            out,
+            "- `{}` `{}`: {} ({}){note}",
+            r.task.name(),
+            r.key,
+            PaperResults::display(r),
+            r.location
+        );
     }
     out
 }

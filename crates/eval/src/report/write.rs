@@ -23,7 +23,8 @@ pub fn write_report(inputs: &ReportInputs, out_dir: &Path) -> Result<Vec<PathBuf
     let paper = PaperResults::load()?;
     let mut written = Vec::new();
     if inputs.training.iter().any(|a| a.seeds.iter().any(|s| !s.points.is_empty())) {
-        let fig = TrainingCurves { title: "Fig. 8 – training curves".into(), algos: inputs.training.clone() };
+        let fig =
+            TrainingCurves { title: "Fig. 8 – training curves".into(), algos: inputs.training.clone() };
         written.extend(render(&fig, out_dir, "fig08_training")?);
     }
     let traced: Vec<(String, &crate::trace::Trace)> = inputs
@@ -74,7 +75,9 @@ fn terrain_figure(task: Task, runs: &[EvalRun]) -> Result<Option<TerrainMap>> {
     let paths = of_task
         .iter()
         .filter(|r| r.terrain.as_ref() == Some(grid) && r.obstacle == base.obstacle)
-        .filter_map(|r| r.trace.as_ref().map(|t| LabelledPath::from_trace(format!("{} path of the torso", r.label), t)))
+        .filter_map(|r| {
+            r.trace.as_ref().map(|t| LabelledPath::from_trace(format!("{} path of the torso", r.label), t))
+        })
         .collect();
     let number = match task {
         Task::Walk => "13",

@@ -4,7 +4,8 @@
 use hexapod_eval::{Trace, TraceRow};
 
 /// Foot offsets from the torso in the body frame [m]: front, middle, rear on each side.
-pub const FEET: [[f64; 2]; 6] = [[0.16, 0.15], [0.0, 0.19], [-0.16, 0.15], [0.16, -0.15], [0.0, -0.19], [-0.16, -0.15]];
+pub const FEET: [[f64; 2]; 6] =
+    [[0.16, 0.15], [0.0, 0.19], [-0.16, 0.15], [0.16, -0.15], [0.0, -0.19], [-0.16, -0.15]];
 
 /// A trace of `n` steps whose row i is built by `f(t)` = (x, y, z, roll, pitch, speed, ground_z).
 pub fn trace_from(dt: f64, n: usize, yaw: f64, f: impl Fn(f64) -> [f64; 7]) -> Trace {
@@ -48,7 +49,15 @@ pub fn walking(secs: f64, phase: f64, terrain: impl Fn(f64, f64) -> f64, bend: i
         let y = bend(x) + 0.01 * (0.5 * w * t).sin();
         let g = terrain(x, y);
         let a = 1.0 + phase;
-        [x, y, g + 0.12 + 0.003 * (w * t).sin(), 0.03 * a * (0.5 * w * t + phase * 5.0).sin(), 0.025 * a * (w * t + phase * 3.0).cos(), v, g]
+        [
+            x,
+            y,
+            g + 0.12 + 0.003 * (w * t).sin(),
+            0.03 * a * (0.5 * w * t + phase * 5.0).sin(),
+            0.025 * a * (w * t + phase * 3.0).cos(),
+            v,
+            g,
+        ]
     })
 }
 
