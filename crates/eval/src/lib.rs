@@ -2,6 +2,15 @@
 //! figures (PNG + SVG) and a report page that puts our numbers next to the paper's.
 //!
 //! Pure Rust, no MuJoCo: the environment fills a [`Trace`], everything here works from that.
+//!
+//! The data path: [`Trace`] (one per episode, CSV via [`Trace::write_csv`]) + [`Obstacle`] →
+//! [`episode_metrics`] → [`EvalFile`] (episodes + [`summarise`]d statistics, the eval JSON) →
+//! [`report::write_report`] (figures + `report.md`, next to [`paper::PaperResults`]).
+//!
+//! Conventions: SI units everywhere except `vertical_std_mm`; key names carry their unit; "along" / "lateral"
+//! are measured in the start-heading frame (origin at the first torso position, x along `start_yaw`); every
+//! file is written atomically (temp + rename, [`io::write_atomic`]); figures use the shipped DejaVu Sans, so no
+//! system fonts are needed.
 #![warn(missing_docs)]
 
 pub mod error;
