@@ -158,9 +158,22 @@ impl Threads {
     }
 }
 
+thread_local! {
+    static SERIAL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with product splitting switched off on the calling thread (for callers that
+/// already run independent work on every thread, e.g. the two critics side by side).
+pub fn serial<R>(f: impl FnOnce() -> R) -> R {
+    let old = SERIAL.with(|s| s.replace(true));
+    let r = f();
+    SERIAL.with(|s| s.set(old));
+    r
+}
+
 /// Number of blocks to cut a product of `flop` operations into.
 fn split_count(flop: usize) -> usize {
-    if flop < SPLIT_MIN_FLOP || rayon::current_thread_index().is_none() {
+    if flop < SPLIT_MIN_FLOP || rayon::current_thread_index().is_none() || SERIAL.with(|s| s.get()) {
         1
     } else {
         rayon::current_num_threads()

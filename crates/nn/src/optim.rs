@@ -5,6 +5,8 @@
 //! `θ ← θ − lr/(1−β₁ᵗ) · m / (√v/√(1−β₂ᵗ) + ε)`.
 //!
 //! Polyak (soft target update, Algorithm 1 line 17): `θ' ← τθ + (1−τ)θ'`.
+//!
+//! Inside a multi-thread [`crate::Threads`] pool both loops are split into one chunk per thread.
 
 /// Adam hyperparameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,18 +56,46 @@ impl Adam {
         let bc2 = 1.0 - (b2 as f64).powi(self.t as i32);
         let step = (lr as f64 / bc1) as f32;
         let inv_sqrt_bc2 = (1.0 / bc2.sqrt()) as f32;
-        for (((p, &g), m), v) in params.iter_mut().zip(grads).zip(&mut self.m).zip(&mut self.v) {
-            *m = b1 * *m + (1.0 - b1) * g;
-            *v = b2 * *v + (1.0 - b2) * g * g;
-            *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
+        let kernel = |(((p, g), m), v): (((&mut [f32], &[f32]), &mut [f32]), &mut [f32])| {
+            for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+                *m = b1 * *m + (1.0 - b1) * g;
+                *v = b2 * *v + (1.0 - b2) * g * g;
+                *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
+            }
+        };
+        let chunk = par_chunk(params.len());
+        if chunk < params.len() {
+            use rayon::prelude::*;
+            let it = params.par_chunks_mut(chunk).zip(grads.par_chunks(chunk));
+            it.zip(self.m.par_chunks_mut(chunk)).zip(self.v.par_chunks_mut(chunk)).for_each(kernel);
+        } else {
+            kernel((((params, grads), &mut self.m[..]), &mut self.v[..]));
         }
+    }
+}
+
+/// Chunk length that splits `len` elements across the current rayon pool (`len` itself when
+/// not inside a multi-thread pool or when the vector is too short to be worth it).
+fn par_chunk(len: usize) -> usize {
+    let threads = rayon::current_num_threads();
+    if rayon::current_thread_index().is_none() || threads < 2 || len < 1 << 15 {
+        len.max(1)
+    } else {
+        len.div_ceil(threads)
     }
 }
 
 /// Soft target update `target ← τ·source + (1−τ)·target`.
 pub fn polyak(target: &mut [f32], source: &[f32], tau: f32) {
     assert_eq!(target.len(), source.len(), "polyak: length mismatch");
-    target.iter_mut().zip(source).for_each(|(t, &s)| *t += tau * (s - *t));
+    let kernel = |(t, s): (&mut [f32], &[f32])| t.iter_mut().zip(s).for_each(|(t, &s)| *t += tau * (s - *t));
+    let chunk = par_chunk(target.len());
+    if chunk < target.len() {
+        use rayon::prelude::*;
+        target.par_chunks_mut(chunk).zip(source.par_chunks(chunk)).for_each(kernel);
+    } else {
+        kernel((target, source));
+    }
 }
 
 /// Scales `grads` so that its L2 norm is at most `max_norm`; returns the norm before clipping.

@@ -55,7 +55,8 @@ pub struct CriticLosses {
 
 fn par<A: Send, B: Send>(a: impl FnOnce() -> A + Send, b: impl FnOnce() -> B + Send) -> (A, B) {
     if rayon::current_thread_index().is_some() && rayon::current_num_threads() > 1 {
-        rayon::join(a, b)
+        // One critic per thread; their products are not split further.
+        rayon::join(|| hexapod_nn::gemm::serial(a), || hexapod_nn::gemm::serial(b))
     } else {
         (a(), b())
     }

@@ -1,0 +1,100 @@
+//! Config parsing (defaults, unknown fields rejected), pendulum contract checks, and the
+//! off-policy loop's handling of truncation.
+#![allow(clippy::single_range_in_vec_init)]
+
+use hexapod_rl::{ActorArch, Pendulum, PpoConfig, SacConfig, StepBatch, Td3Config, VecEnv};
+
+#[test]
+fn configs_fill_defaults_and_reject_unknown_fields() {
+    let sac: SacConfig =
+        serde_json::from_str(r#"{"lr": 0.001, "replay": {"batch_size": 64}}"#).expect("parse");
+    assert_eq!((sac.lr, sac.replay.batch_size, sac.replay.buffer_size), (0.001, 64, 1_000_000));
+    assert_eq!((sac.gamma, sac.tau, sac.replay.learning_starts), (0.99, 0.005, 10_000));
+    assert_eq!(sac.critic_hidden, vec![64, 256, 256]);
+    let typo = serde_json::from_str::<SacConfig>(r#"{"learning_rate": 0.001}"#);
+    assert!(typo.expect_err("typo").to_string().contains("learning_rate"));
+    assert!(serde_json::from_str::<Td3Config>(r#"{"replay": {"batch": 3}}"#).is_err());
+    assert!(serde_json::from_str::<PpoConfig>(r#"{"clip": 0.1}"#).is_err());
+}
+
+#[test]
+fn paper_actor_parses_from_column_ranges() {
+    let json = r#"{"kind": "split", "hidden": [256], "branches": [
+        {"cols": [{"start": 0, "end": 12}, {"start": 48, "end": 66}], "widths": [128]},
+        {"cols": [{"start": 12, "end": 48}], "widths": [128]}]}"#;
+    let arch: ActorArch = serde_json::from_str(json).expect("parse");
+    let mut rng = rand::thread_rng();
+    let net = arch.build(66, 36, hexapod_nn::Activation::Identity, &mut rng).expect("build");
+    assert_eq!((net.in_dim(), net.out_dim()), (66, 36));
+    let bad = ActorArch::paper(vec![0..12], vec![12..70]);
+    assert!(bad.build(66, 36, hexapod_nn::Activation::Identity, &mut rng).is_err());
+}
+
+fn rollout(seed: u64) -> Vec<f32> {
+    let mut env = Pendulum::new(3);
+    let mut obs = vec![0.0; 9];
+    env.reset(seed, &mut obs).expect("reset");
+    let mut out = StepBatch::new(3, 3);
+    let mut trace = obs.clone();
+    for t in 0..250 {
+        let a = [((t as f32) * 0.1).sin(), -0.5, 1.0];
+        env.step(&a, &mut out).expect("step");
+        trace.extend_from_slice(&out.obs);
+        trace.extend_from_slice(&out.reward);
+    }
+    trace
+}
+
+#[test]
+fn pendulum_is_deterministic_and_truncates_at_200_steps() {
+    assert_eq!(rollout(4), rollout(4));
+    assert_ne!(rollout(4), rollout(5));
+    let mut env = Pendulum::new(1);
+    let mut obs = [0.0; 3];
+    env.reset(1, &mut obs).expect("reset");
+    let mut out = StepBatch::new(1, 3);
+    for t in 1..=200 {
+        env.step(&[0.0], &mut out).expect("step");
+        assert_eq!(out.truncated[0], t == 200);
+        assert!(!out.terminated[0]);
+        assert!(out.reward[0] <= 0.0 && out.reward[0] >= -16.3);
+    }
+    assert_ne!(out.final_obs, out.obs, "auto-reset keeps the final observation apart");
+}
+
+#[test]
+fn truncated_transition_stores_final_obs_and_is_not_terminal() {
+    use hexapod_rl::{OffPolicyTrainer, ReplayConfig, Sac};
+    let replay =
+        ReplayConfig { buffer_size: 500, batch_size: 8, learning_starts: 10_000, updates_per_step: 1 };
+    let cfg = SacConfig {
+        replay: replay.clone(),
+        actor: ActorArch::Mlp { hidden: vec![8] },
+        critic_hidden: vec![8],
+        ..SacConfig::default()
+    };
+    let mut sac = Sac::new(cfg, 3, 1, 1).expect("sac");
+    let mut env = Pendulum::new(1);
+    let mut trainer = OffPolicyTrainer::new(replay, &mut env, 3).expect("reset");
+    let mut ends = 0;
+    let flow = trainer
+        .run(&mut sac, &mut env, 201, &mut |ev| {
+            if let hexapod_rl::TrainEvent::EpisodeEnd { len, .. } = ev {
+                assert_eq!(len, 200);
+                ends += 1;
+            }
+            std::ops::ControlFlow::Continue(())
+        })
+        .expect("run");
+    assert!(flow.is_continue());
+    assert_eq!(ends, 1);
+    let rb = &trainer.replay;
+    assert_eq!((rb.truncated[199], rb.terminated[199]), (1.0, 0.0));
+    // s' of the last step is the pre-reset state, continuous with s; s of step 200 is a reset.
+    let (s, s_next, s_reset) =
+        (&rb.obs[199 * 3..200 * 3], &rb.next_obs[199 * 3..200 * 3], &rb.obs[200 * 3..201 * 3]);
+    let dist = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max);
+    assert!(dist(s, s_next) < 1.0, "final observation continues the episode");
+    assert_ne!(s_next, s_reset);
+    assert_eq!(&rb.next_obs[198 * 3..199 * 3], s);
+}
