@@ -28,6 +28,9 @@ impl AdamConfig {
     }
 }
 
+/// One chunk of (parameters, gradients, first moments, second moments).
+type AdamChunk<'a> = (((&'a mut [f32], &'a [f32]), &'a mut [f32]), &'a mut [f32]);
+
 /// Adam state for one flat parameter vector.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Adam {
@@ -56,7 +59,7 @@ impl Adam {
         let bc2 = 1.0 - (b2 as f64).powi(self.t as i32);
         let step = (lr as f64 / bc1) as f32;
         let inv_sqrt_bc2 = (1.0 / bc2.sqrt()) as f32;
-        let kernel = |(((p, g), m), v): (((&mut [f32], &[f32]), &mut [f32]), &mut [f32])| {
+        let kernel = |(((p, g), m), v): AdamChunk<'_>| {
             for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
                 *m = b1 * *m + (1.0 - b1) * g;
                 *v = b2 * *v + (1.0 - b2) * g * g;
