@@ -2,9 +2,11 @@
 
 mod cmd_bench_timestep;
 mod cmd_demo;
+mod cmd_eval;
 mod cmd_gait;
 mod cmd_model;
 mod cmd_terrain;
+mod cmd_train;
 mod fsutil;
 mod overrides;
 
@@ -55,6 +57,48 @@ enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// Train a policy: --config FILE --out DIR, or --resume DIR.
+    Train {
+        /// Experiment config (configs/*.toml).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Run folder to create.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Run folder to continue from its last checkpoint.
+        #[arg(long)]
+        resume: Option<PathBuf>,
+        /// Override a config key, e.g. --set total_steps=50000 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+    /// Evaluate a policy (or the tripod gait) on held-out terrains.
+    Eval {
+        /// Policy folder (policies/<task>/ or a run folder) or policy file.
+        #[arg(long)]
+        policy: Option<PathBuf>,
+        /// walk, avoid-pit or avoid-slope.
+        #[arg(long, default_value = "walk")]
+        task: String,
+        /// policy or tripod.
+        #[arg(long, default_value = "policy")]
+        controller: String,
+        /// Tripod preset (stock or fast) for --controller tripod.
+        #[arg(long, default_value = "fast")]
+        preset: String,
+        /// Number of episodes.
+        #[arg(long, default_value_t = 20)]
+        episodes: usize,
+        /// Seed of the evaluation terrains.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
+        /// Write the eval JSON here (it is also printed).
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Write per-step traces (CSV) here; episode k > 0 gets a `_k` suffix.
+        #[arg(long)]
+        trace: Option<PathBuf>,
+    },
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
         /// Ground to walk on (flat).
@@ -77,6 +121,27 @@ enum Command {
 
 #[derive(Subcommand)]
 enum BenchCmd {
+    /// Environment steps/s against a bare mj_step loop; 1- vs 2-thread scaling.
+    Sim {
+        /// Control steps per measurement.
+        #[arg(long, default_value_t = 3000)]
+        steps: usize,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
+    /// SAC gradient steps/s with the paper's networks at batch 256.
+    Learner {
+        /// SGEMM threads.
+        #[arg(long, default_value_t = 1)]
+        threads: usize,
+        /// Seconds to measure for.
+        #[arg(long, default_value_t = 5.0)]
+        seconds: f64,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
     /// Physics timestep and integrator sweep with the fast tripod gait.
     Timestep {
         /// Print JSON (the only output format).
@@ -120,9 +185,31 @@ fn run(cli: Cli) -> Result<()> {
         Command::Model { action: ModelCmd::Export { out } } => cmd_model::export(&out),
         Command::Model { action: ModelCmd::Info { .. } } => print_json(&cmd_model::info()?),
         Command::Model { action: ModelCmd::Servo { step, .. } } => print_json(&cmd_model::servo(step)?),
+        Command::Bench { what: BenchCmd::Sim { steps, .. } } => {
+            print_json(&hexapod_env::bench::bench_sim(steps)?)
+        }
+        Command::Bench { what: BenchCmd::Learner { threads, seconds, .. } } => {
+            print_json(&hexapod_rl::bench_learner(threads, seconds)?)
+        }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {
             print_json(&cmd_terrain::run(&kind, seed, &out, &sets)?)
+        }
+        Command::Train { config, out, resume, sets } => {
+            cmd_train::run(cmd_train::TrainArgs { config, out, resume, sets }).map(|_| ())
+        }
+        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace } => {
+            let v = cmd_eval::run(cmd_eval::EvalArgs {
+                policy,
+                task,
+                controller,
+                preset,
+                episodes,
+                seed,
+                json,
+                trace,
+            })?;
+            print_json(&v["summary"])
         }
         Command::Demo { out } => cmd_demo::run(&out),
         Command::Gait { terrain, seconds, preset, sets, .. } => {

@@ -7,6 +7,7 @@
 //! and the measurements the evaluator needs.
 
 pub mod action;
+pub mod bench;
 pub mod config;
 mod env;
 pub mod obs;

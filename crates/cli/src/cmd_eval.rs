@@ -1,0 +1,105 @@
+//! `hexapod eval`: deterministic episodes of a policy (or the tripod gait) on terrains drawn
+//! from a seed; JSON with per-episode metrics and a summary; optional per-step traces.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context, Result};
+use hexapod_env::{EnvConfig, TaskKind};
+use hexapod_rl::export::ExportedPolicy;
+use hexapod_train::evaluate::{evaluate, Controller, PolicyController, TripodController};
+
+use crate::fsutil::write_atomic;
+
+/// Arguments of `hexapod eval`.
+pub struct EvalArgs {
+    /// Policy folder or file (ignored with `--controller tripod`).
+    pub policy: Option<PathBuf>,
+    /// Task name.
+    pub task: String,
+    /// `policy` or `tripod`.
+    pub controller: String,
+    /// Tripod preset when the controller is the gait.
+    pub preset: String,
+    /// Episodes.
+    pub episodes: usize,
+    /// Terrain seed.
+    pub seed: u64,
+    /// Where to write the JSON.
+    pub json: Option<PathBuf>,
+    /// Where to write the first episode's trace (others get `_<k>` suffixes).
+    pub trace: Option<PathBuf>,
+}
+
+/// The policy file inside a shipped-policy or run folder.
+pub fn policy_file(p: &Path) -> Result<PathBuf> {
+    if p.is_file() {
+        return Ok(p.to_path_buf());
+    }
+    for name in ["policy.safetensors", "policy_best.safetensors", "policy_last.safetensors"] {
+        let f = p.join(name);
+        if f.is_file() {
+            return Ok(f);
+        }
+    }
+    bail!("no policy in `{}` (expected policy.safetensors or policy_best.safetensors)", p.display())
+}
+
+fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
+    let env = policy
+        .meta
+        .extra
+        .get("env")
+        .with_context(|| format!("`{}` records no env config", path.display()))?;
+    serde_json::from_value(env.clone()).with_context(|| format!("`{}`: bad env config", path.display()))
+}
+
+fn trace_path(base: &Path, k: usize) -> PathBuf {
+    if k == 0 {
+        return base.to_path_buf();
+    }
+    let stem = base.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    base.with_file_name(format!("{stem}_{k}.csv"))
+}
+
+/// Run the evaluation; returns the eval JSON value.
+pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
+    let task = TaskKind::parse(&a.task)
+        .with_context(|| format!("unknown --task `{}` (walk, avoid-pit, avoid-slope)", a.task))?;
+    if a.episodes == 0 || a.episodes > 10_000 {
+        bail!("--episodes {} outside [1, 10000]", a.episodes);
+    }
+    let (file, eps) = match a.controller.as_str() {
+        "tripod" => {
+            let params = crate::cmd_gait::preset(&a.preset)?;
+            let mut ctrl = TripodController::new(params);
+            evaluate(
+                &EnvConfig { task, ..EnvConfig::default() },
+                &mut ctrl as &mut dyn Controller,
+                a.seed,
+                a.episodes,
+            )?
+        }
+        "policy" => {
+            let dir = a.policy.as_deref().context("--policy is required unless --controller tripod")?;
+            let path = policy_file(dir)?;
+            let mut policy = ExportedPolicy::load(&path)?;
+            let cfg = EnvConfig { task, ..env_config_of(&policy, &path)? };
+            let name = policy.meta.algo.clone();
+            let mut ctrl = PolicyController { policy: &mut policy, name };
+            let mut out = evaluate(&cfg, &mut ctrl, a.seed, a.episodes)?;
+            out.0.policy = dir.display().to_string();
+            out
+        }
+        other => bail!("unknown --controller `{other}` (policy or tripod)"),
+    };
+    if let Some(base) = &a.trace {
+        for (k, ep) in eps.iter().enumerate() {
+            ep.trace.write_csv(&trace_path(base, k))?;
+        }
+    }
+    let value = serde_json::to_value(&file)?;
+    if let Some(p) = &a.json {
+        write_atomic(p, serde_json::to_string_pretty(&value)?.as_bytes())?;
+    }
+    Ok(value)
+}

@@ -1,0 +1,146 @@
+//! A training run's configuration: one TOML file per experiment in `configs/`, parsed with
+//! `deny_unknown_fields`, written back resolved (`config.toml`) into the run folder.
+
+use std::path::Path;
+
+use hexapod_env::EnvConfig;
+use hexapod_rl::{PpoConfig, SacConfig, Td3Config};
+use serde::{Deserialize, Serialize};
+
+use crate::TrainError;
+
+/// The learning algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Algo {
+    /// Soft Actor-Critic (paper Algorithm 1).
+    Sac,
+    /// Twin Delayed DDPG.
+    Td3,
+    /// Proximal Policy Optimisation.
+    Ppo,
+}
+
+impl Algo {
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algo::Sac => "sac",
+            Algo::Td3 => "td3",
+            Algo::Ppo => "ppo",
+        }
+    }
+}
+
+/// Which actor network SAC/TD3 use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ActorChoice {
+    /// The paper's two-micro-network actor (Fig. 7), split on the env's observation layout.
+    Paper,
+    /// The algorithm config's own `actor` (e.g. the public code's plain [256, 256] MLP).
+    Config,
+}
+
+/// Everything that defines a training run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrainConfig {
+    /// Algorithm. Default sac.
+    pub algo: Algo,
+    /// Seed of everything random in the run. Default 1.
+    pub seed: u64,
+    /// Environment transitions to train for. Default 1 000 000.
+    pub total_steps: u64,
+    /// Parallel environments. Default 1 (the paper's single environment).
+    pub num_envs: usize,
+    /// Threads stepping the environments. Default 1.
+    pub env_threads: usize,
+    /// Threads of the learner's matrix products. Default 2.
+    pub learner_threads: usize,
+    /// Actor network for SAC/TD3. Default paper.
+    pub actor: ActorChoice,
+    /// Checkpoint every this many env steps. Default 20 000.
+    pub checkpoint_every: u64,
+    /// Keep the replay buffer in checkpoints (exact resume; large files). Default true.
+    pub checkpoint_replay: bool,
+    /// Evaluate the deterministic policy every this many env steps (0 = never). Default 20 000.
+    pub eval_every: u64,
+    /// Episodes per evaluation. Default 5.
+    pub eval_episodes: usize,
+    /// Base of the held-out evaluation seeds; training episodes use seeds derived from `seed`,
+    /// which never equal these. Default 1 000 000 000.
+    pub eval_seed: u64,
+    /// The environment.
+    pub env: EnvConfig,
+    /// SAC settings (used when algo = sac).
+    pub sac: SacConfig,
+    /// TD3 settings (used when algo = td3).
+    pub td3: Td3Config,
+    /// PPO settings (used when algo = ppo).
+    pub ppo: PpoConfig,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            algo: Algo::Sac,
+            seed: 1,
+            total_steps: 1_000_000,
+            num_envs: 1,
+            env_threads: 1,
+            learner_threads: 2,
+            actor: ActorChoice::Paper,
+            checkpoint_every: 20_000,
+            checkpoint_replay: true,
+            eval_every: 20_000,
+            eval_episodes: 5,
+            eval_seed: 1_000_000_000,
+            env: EnvConfig::default(),
+            sac: SacConfig::default(),
+            td3: Td3Config::default(),
+            ppo: PpoConfig::default(),
+        }
+    }
+}
+
+impl TrainConfig {
+    /// Parse TOML text (`origin` names the file in errors).
+    pub fn from_toml(text: &str, origin: &Path) -> Result<Self, TrainError> {
+        let cfg: Self = toml::from_str(text)
+            .map_err(|e| TrainError::Config { path: origin.to_path_buf(), reason: e.to_string() })?;
+        cfg.validate().map_err(|reason| TrainError::Config { path: origin.to_path_buf(), reason })?;
+        Ok(cfg)
+    }
+
+    /// Read and parse a config file.
+    pub fn load(path: &Path) -> Result<Self, TrainError> {
+        let text = std::fs::read_to_string(path).map_err(|e| TrainError::io(path, e))?;
+        Self::from_toml(&text, path)
+    }
+
+    /// Check ranges; the message names the key.
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("total_steps", self.total_steps),
+            ("num_envs", self.num_envs as u64),
+            ("env_threads", self.env_threads as u64),
+            ("learner_threads", self.learner_threads as u64),
+            ("checkpoint_every", self.checkpoint_every),
+        ];
+        for (key, v) in positive {
+            if v == 0 {
+                return Err(format!("`{key}` must be positive"));
+            }
+        }
+        if self.eval_every > 0 && self.eval_episodes == 0 {
+            return Err("`eval_episodes` must be positive when `eval_every` > 0".into());
+        }
+        self.env.validate().map_err(|e| format!("env: {e}"))
+    }
+
+    /// The resolved config as TOML.
+    pub fn to_toml(&self) -> Result<String, TrainError> {
+        toml::to_string_pretty(self).map_err(|e| TrainError::Serialize(e.to_string()))
+    }
+}

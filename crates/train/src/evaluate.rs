@@ -1,0 +1,157 @@
+//! Deterministic evaluation episodes on held-out terrain seeds, for learned policies and the
+//! scripted tripod gait alike, scored with the evaluator's metrics.
+
+use hexapod_env::vec_env::episode_seed;
+use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
+use hexapod_eval::{episode_metrics, EvalFile, MetricParams, Obstacle, Task, Trace, TraceRow};
+use hexapod_rl::Policy;
+use hexapod_sim::gait::{TripodGait, TripodParams};
+use hexapod_sim::robot::RobotSpec;
+use hexapod_terrain::{Obstacle as TerrainObstacle, Terrain};
+
+use crate::TrainError;
+
+/// Something that drives the robot: a learned policy or a scripted gait.
+pub trait Controller {
+    /// Short name for reports (`sac`, `tripod`, ...).
+    fn name(&self) -> String;
+    /// Action for observation `obs` at episode time `t` [s] into `out` (18 values).
+    fn act(&mut self, env: &HexapodEnv, obs: &[f32], t: f64, out: &mut [f32]) -> Result<(), TrainError>;
+}
+
+/// A learned policy, acting deterministically (mean action).
+pub struct PolicyController<'a> {
+    /// The policy.
+    pub policy: &'a mut dyn Policy,
+    /// Name for reports.
+    pub name: String,
+}
+
+impl Controller for PolicyController<'_> {
+    fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    fn act(&mut self, _env: &HexapodEnv, obs: &[f32], _t: f64, out: &mut [f32]) -> Result<(), TrainError> {
+        self.policy.act_deterministic(obs, 1, out);
+        Ok(())
+    }
+}
+
+/// The scripted tripod gait, open loop, through the same action mapping.
+pub struct TripodController {
+    gait: TripodGait,
+}
+
+impl TripodController {
+    /// A tripod controller with `params`.
+    pub fn new(params: TripodParams) -> Self {
+        Self { gait: TripodGait::new(RobotSpec::jethexa(), params) }
+    }
+}
+
+impl Controller for TripodController {
+    fn name(&self) -> String {
+        "tripod".into()
+    }
+
+    fn act(&mut self, env: &HexapodEnv, _obs: &[f32], t: f64, out: &mut [f32]) -> Result<(), TrainError> {
+        let q = self.gait.targets(t + env.dt()).map_err(|e| TrainError::Controller(e.to_string()))?;
+        out.copy_from_slice(&env.action_map().action_for(&q));
+        Ok(())
+    }
+}
+
+/// The evaluator's view of a generated terrain's obstacle.
+pub fn obstacle_of(t: &Terrain) -> Obstacle {
+    match &t.obstacle {
+        None => Obstacle::None,
+        Some(TerrainObstacle::Pit(p)) => Obstacle::Pit { centre: p.centre_m, rim_radius: p.rim_radius_m },
+        Some(TerrainObstacle::Hill(h)) => {
+            Obstacle::Hill { centre: h.centre_m, base_radius: h.base_radius_m, height: h.height_m }
+        }
+    }
+}
+
+/// The evaluator's task for an env task.
+pub fn eval_task(t: TaskKind) -> Task {
+    match t {
+        TaskKind::Walk => Task::Walk,
+        TaskKind::AvoidPit => Task::AvoidPit,
+        TaskKind::AvoidSlope => Task::AvoidSlope,
+    }
+}
+
+/// One evaluated episode.
+pub struct Episode {
+    /// Per-step trace.
+    pub trace: Trace,
+    /// The terrain it ran on.
+    pub terrain: Terrain,
+    /// Undiscounted return.
+    pub ret: f64,
+}
+
+/// Run one episode from `seed` with `ctrl`.
+pub fn run_episode(
+    env: &mut HexapodEnv,
+    ctrl: &mut dyn Controller,
+    seed: u64,
+) -> Result<Episode, TrainError> {
+    let mut obs = env.reset(seed)?;
+    let start_yaw = hexapod_sim::attitude::rpy(env.sim_mut().torso_quat())[2];
+    let mut act = vec![0.0f32; 18];
+    let (mut rows, mut ret) = (Vec::with_capacity(env.max_steps()), 0.0);
+    let mut t = 0.0;
+    let fell = loop {
+        ctrl.act(env, &obs, t, &mut act)?;
+        let s = env.step(&act)?;
+        let i = &s.info;
+        t = i.t;
+        rows.push(TraceRow {
+            t: i.t,
+            pos: i.pos,
+            rpy: i.rpy,
+            speed: i.forward_speed,
+            vert_acc: i.vert_acc,
+            feet_xy: i.feet_xy,
+            ground_z: i.ground_z,
+            joints: i.joints,
+        });
+        ret += s.reward;
+        obs = s.obs;
+        if s.terminated || s.truncated {
+            break s.terminated;
+        }
+    };
+    let trace = Trace { dt: env.dt(), v_target: env.config().v_target, start_yaw, rows, fell };
+    Ok(Episode { trace, terrain: env.terrain().clone(), ret })
+}
+
+/// Seed of the k-th evaluation episode under base `seed` (disjoint from training seeds,
+/// which are derived from the run's own seed).
+pub fn eval_episode_seed(seed: u64, k: usize) -> u64 {
+    episode_seed(seed, usize::MAX, k as u64)
+}
+
+/// Evaluate `ctrl` for `episodes` episodes on terrains drawn from `seed`.
+pub fn evaluate(
+    cfg: &EnvConfig,
+    ctrl: &mut dyn Controller,
+    seed: u64,
+    episodes: usize,
+) -> Result<(EvalFile, Vec<Episode>), TrainError> {
+    let mut env = HexapodEnv::new(cfg.clone())?;
+    let params = MetricParams::default();
+    let task = eval_task(cfg.task);
+    let mut metrics = Vec::with_capacity(episodes);
+    let mut eps = Vec::with_capacity(episodes);
+    for k in 0..episodes {
+        let ep = run_episode(&mut env, ctrl, eval_episode_seed(seed, k))?;
+        metrics.push(episode_metrics(&ep.trace, &obstacle_of(&ep.terrain), task, &params)?);
+        eps.push(ep);
+    }
+    let mut file = EvalFile::new(task, seed, ctrl.name(), params, metrics)?;
+    file.controller = Some(ctrl.name());
+    Ok((file, eps))
+}

@@ -1,0 +1,203 @@
+//! The three learners behind one interface for the training driver: build from a config,
+//! advance a chunk of env steps, checkpoint, export, act for evaluation.
+
+use std::ops::ControlFlow;
+use std::path::Path;
+
+use hexapod_env::obs::ObsLayout;
+use hexapod_rl::checkpoint::{self, Checkpoint};
+use hexapod_rl::{
+    ActorArch, OffPolicyTrainer, Policy, Ppo, PpoTrainer, Sac, SacConfig, Td3, Td3Config, TrainEvent,
+};
+
+use crate::adapter::RlEnv;
+use crate::config::{ActorChoice, Algo, TrainConfig};
+use crate::TrainError;
+
+/// Scalars of one update, by name (from the learner's losses struct).
+pub type Scalars = Vec<(String, f64)>;
+
+fn scalars(v: &impl serde::Serialize) -> Scalars {
+    match serde_json::to_value(v) {
+        Ok(serde_json::Value::Object(m)) => {
+            m.into_iter().filter_map(|(k, v)| Some((k, v.as_f64()?))).collect()
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// A learner and its loop state.
+pub enum Learner {
+    /// SAC.
+    Sac(Box<Sac>, Box<OffPolicyTrainer>),
+    /// TD3.
+    Td3(Box<Td3>, Box<OffPolicyTrainer>),
+    /// PPO.
+    Ppo(Box<Ppo>, Box<PpoTrainer>),
+}
+
+fn actor_for(choice: ActorChoice, own: &ActorArch, layout: &ObsLayout) -> ActorArch {
+    match choice {
+        ActorChoice::Paper => ActorArch::paper(layout.group("torso"), layout.group("legs")),
+        ActorChoice::Config => own.clone(),
+    }
+}
+
+impl Learner {
+    /// Build the learner of `cfg.algo` for `env` (resetting it with `seed`).
+    pub fn new(cfg: &TrainConfig, env: &mut RlEnv, seed: u64) -> Result<Self, TrainError> {
+        let (o, t) = (env.inner().obs_dim(), cfg.learner_threads);
+        let layout = env.inner().first().layout().clone();
+        Ok(match cfg.algo {
+            Algo::Sac => {
+                let sc = SacConfig {
+                    actor: actor_for(cfg.actor, &cfg.sac.actor, &layout),
+                    seed,
+                    ..cfg.sac.clone()
+                };
+                let trainer = OffPolicyTrainer::new(sc.replay.clone(), env, seed)?;
+                Learner::Sac(Box::new(Sac::new(sc, o, 18, t)?), Box::new(trainer))
+            }
+            Algo::Td3 => {
+                let tc = Td3Config {
+                    actor: actor_for(cfg.actor, &cfg.td3.actor, &layout),
+                    seed,
+                    ..cfg.td3.clone()
+                };
+                let trainer = OffPolicyTrainer::new(tc.replay.clone(), env, seed)?;
+                Learner::Td3(Box::new(Td3::new(tc, o, 18, t)?), Box::new(trainer))
+            }
+            Algo::Ppo => {
+                let pc = hexapod_rl::PpoConfig { seed, ..cfg.ppo.clone() };
+                let ppo = Ppo::new(pc, o, 18, env.inner().len())?;
+                let trainer = PpoTrainer::new(&ppo, env, seed)?;
+                Learner::Ppo(Box::new(ppo), Box::new(trainer))
+            }
+        })
+    }
+
+    /// Env transitions so far.
+    pub fn env_steps(&self) -> u64 {
+        match self {
+            Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.env_steps,
+            Learner::Ppo(_, tr) => tr.env_steps,
+        }
+    }
+
+    /// Gradient steps (SAC/TD3) or iterations (PPO) so far.
+    pub fn updates(&self) -> u64 {
+        match self {
+            Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.updates,
+            Learner::Ppo(_, tr) => tr.iterations,
+        }
+    }
+
+    /// Advance by about `env_steps` transitions; `on_update` sees (updates, scalars) of every
+    /// update; `stop` is polled at every update. Returns Break when stopped.
+    pub fn run(
+        &mut self,
+        env: &mut RlEnv,
+        env_steps: u64,
+        on_update: &mut dyn FnMut(u64, Scalars),
+        stop: &dyn Fn() -> bool,
+    ) -> Result<ControlFlow<()>, TrainError> {
+        let n = env.inner().len() as u64;
+        macro_rules! hook {
+            () => {
+                &mut |ev: TrainEvent<'_, _>| {
+                    if let TrainEvent::Update { updates, losses, .. } = ev {
+                        on_update(updates, scalars(losses));
+                    }
+                    if stop() {
+                        ControlFlow::Break(())
+                    } else {
+                        ControlFlow::Continue(())
+                    }
+                }
+            };
+        }
+        Ok(match self {
+            Learner::Sac(a, tr) => tr.run(a.as_mut(), env, env_steps.div_ceil(n), hook!())?,
+            Learner::Td3(a, tr) => tr.run(a.as_mut(), env, env_steps.div_ceil(n), hook!())?,
+            Learner::Ppo(p, tr) => {
+                let per_iter = (p.cfg.num_steps as u64 * n).max(1);
+                tr.run(p.as_mut(), env, env_steps.div_ceil(per_iter).max(1), hook!())?
+            }
+        })
+    }
+
+    /// The deterministic policy (for evaluation).
+    pub fn policy(&mut self) -> &mut dyn Policy {
+        match self {
+            Learner::Sac(a, _) => a.as_mut(),
+            Learner::Td3(a, _) => a.as_mut(),
+            Learner::Ppo(p, _) => p.as_mut(),
+        }
+    }
+
+    /// Write a checkpoint atomically (agent, optimiser, counters, RNG; replay if asked).
+    pub fn save(
+        &self,
+        path: &Path,
+        with_replay: bool,
+        meta: Vec<(String, String)>,
+    ) -> Result<(), TrainError> {
+        let meta = meta.into_iter().collect();
+        match self {
+            Learner::Sac(a, tr) => save_off(path, a.as_ref(), tr, with_replay, meta),
+            Learner::Td3(a, tr) => save_off(path, a.as_ref(), tr, with_replay, meta),
+            Learner::Ppo(p, tr) => {
+                Ok(checkpoint::save(path, &[p.as_ref() as &dyn Checkpoint, tr.as_ref()], meta)?)
+            }
+        }
+    }
+
+    /// Restore from a checkpoint written by [`Learner::save`]; returns its metadata.
+    pub fn load(&mut self, path: &Path, with_replay: bool) -> Result<Vec<(String, String)>, TrainError> {
+        let meta = match self {
+            Learner::Sac(a, tr) => load_off(path, a.as_mut(), tr, with_replay)?,
+            Learner::Td3(a, tr) => load_off(path, a.as_mut(), tr, with_replay)?,
+            Learner::Ppo(p, tr) => {
+                checkpoint::load(path, &mut [p.as_mut() as &mut dyn Checkpoint, tr.as_mut()])?
+            }
+        };
+        Ok(meta.into_iter().collect())
+    }
+
+    /// Export the actor alone with `extra` metadata (action mapping, obs layout).
+    pub fn export(&self, path: &Path, extra: serde_json::Value) -> Result<(), TrainError> {
+        match self {
+            Learner::Sac(a, _) => a.export_policy(path, extra)?,
+            Learner::Td3(a, _) => a.export_policy(path, extra)?,
+            Learner::Ppo(p, _) => p.export_policy(path, extra)?,
+        }
+        Ok(())
+    }
+}
+
+fn save_off(
+    path: &Path,
+    agent: &dyn Checkpoint,
+    tr: &OffPolicyTrainer,
+    with_replay: bool,
+    meta: std::collections::HashMap<String, String>,
+) -> Result<(), TrainError> {
+    let mut parts: Vec<&dyn Checkpoint> = vec![agent, tr];
+    if with_replay {
+        parts.push(&tr.replay);
+    }
+    Ok(checkpoint::save(path, &parts, meta)?)
+}
+
+fn load_off(
+    path: &Path,
+    agent: &mut dyn Checkpoint,
+    tr: &mut OffPolicyTrainer,
+    with_replay: bool,
+) -> Result<std::collections::HashMap<String, String>, TrainError> {
+    let meta = checkpoint::load(path, &mut [agent, tr])?;
+    if with_replay {
+        checkpoint::load(path, &mut [&mut tr.replay])?;
+    }
+    Ok(meta)
+}

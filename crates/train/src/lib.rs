@@ -1,0 +1,64 @@
+//! Training and evaluation runs: typed configs, the learners behind one interface, the
+//! training driver (logs, checkpoints, resume, periodic held-out evaluation, best policy),
+//! and deterministic evaluation of policies and the tripod baseline.
+
+pub mod adapter;
+pub mod config;
+pub mod driver;
+pub mod evaluate;
+pub mod learner;
+pub mod runlog;
+
+pub use config::{Algo, TrainConfig};
+pub use driver::{train, RunSummary};
+
+use std::path::{Path, PathBuf};
+
+/// Errors of training and evaluation runs.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    /// A config file that does not parse or validate.
+    #[error("config `{path}`: {reason}")]
+    Config {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong (names the key).
+        reason: String,
+    },
+    /// A file operation failed.
+    #[error("`{path}`: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Serialisation failed.
+    #[error("serialise: {0}")]
+    Serialize(String),
+    /// The environment failed.
+    #[error(transparent)]
+    Env(#[from] hexapod_env::EnvError),
+    /// The learner could not be built.
+    #[error(transparent)]
+    Rl(#[from] hexapod_rl::RlError),
+    /// A checkpoint or policy file problem.
+    #[error(transparent)]
+    Checkpoint(#[from] hexapod_rl::CheckpointError),
+    /// An evaluation problem.
+    #[error(transparent)]
+    Eval(#[from] hexapod_eval::EvalError),
+    /// Logging failed.
+    #[error(transparent)]
+    Log(#[from] hexapod_log::LogError),
+    /// A scripted controller failed.
+    #[error("controller: {0}")]
+    Controller(String),
+}
+
+impl TrainError {
+    /// An I/O error on `path`.
+    pub fn io(path: &Path, source: std::io::Error) -> Self {
+        Self::Io { path: path.to_path_buf(), source }
+    }
+}
