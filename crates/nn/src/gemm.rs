@@ -180,7 +180,13 @@ fn split_count(flop: usize) -> usize {
     }
 }
 
-/// `C[m,n] = A[m,k]·B[k,n] + beta·C` for arbitrary strides, split by blocks of C.
+/// A fused element-wise pass over finished rows of C: `epi(first_row, rows)`, where `rows`
+/// holds whole rows (`[r, n]`) starting at row `first_row`. It runs on the thread that
+/// computed those rows, while they are still in its cache.
+pub type Epilogue<'a> = dyn Fn(usize, &mut [f32]) + Sync + 'a;
+
+/// `C[m,n] = A[m,k]·B[k,n] + beta·C` for arbitrary strides, split by blocks of C, then the
+/// epilogue (C must then be contiguous row-major, `sc = (n, 1)`).
 #[allow(clippy::too_many_arguments)]
 fn sgemm(
     (m, k, n): (usize, usize, usize),
@@ -191,10 +197,12 @@ fn sgemm(
     beta: f32,
     c: &mut [f32],
     sc: Strides,
+    epi: Option<&Epilogue<'_>>,
 ) {
     if m == 0 || n == 0 {
         return;
     }
+    assert!(epi.is_none() || (sc.rs == n as isize && sc.cs == 1), "epilogue needs row-major C");
     let parts = split_count(2 * m * n * k).min(m.max(n));
     let cp = SendPtr(c.as_mut_ptr());
     let (ap, bp) = (a.as_ptr() as usize, b.as_ptr() as usize);
@@ -220,17 +228,25 @@ fn sgemm(
             )
         }
     };
-    if parts <= 1 {
-        run(0, m, 0, n);
+    let by_rows = m >= n;
+    if parts <= 1 || !by_rows {
+        if parts <= 1 {
+            run(0, m, 0, n);
+        } else {
+            split_run(0, n, parts, &|lo, hi| run(0, m, lo, hi));
+        }
+        if let Some(epi) = epi {
+            epi(0, &mut c[..m * n]);
+        }
         return;
     }
-    let by_rows = m >= n;
-    let len = if by_rows { m } else { n };
-    split_run(0, len, parts, &|lo, hi| {
-        if by_rows {
-            run(lo, hi, 0, n)
-        } else {
-            run(0, m, lo, hi)
+    split_run(0, m, parts, &|lo, hi| {
+        run(lo, hi, 0, n);
+        if let Some(epi) = epi {
+            // SAFETY: rows [lo, hi) of the contiguous C were written by this block only and
+            // no other block touches them.
+            let rows = unsafe { std::slice::from_raw_parts_mut(cp.get().add(lo * n), (hi - lo) * n) };
+            epi(lo, rows);
         }
     });
 }
@@ -265,6 +281,21 @@ fn dot(x: &[f32], y: &[f32]) -> f32 {
 
 /// `C[m,n] = A[m,k]·B[n,k]ᵀ + beta·C` (forward of a dense layer with `W` stored `[out,in]`).
 pub fn gemm_nt(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
+    gemm_nt_epi(m, n, k, a, b, beta, c, None);
+}
+
+/// [`gemm_nt`] followed by a fused [`Epilogue`] on the rows of C.
+#[allow(clippy::too_many_arguments)]
+pub fn gemm_nt_epi(
+    m: usize,
+    n: usize,
+    k: usize,
+    a: &[f32],
+    b: &[f32],
+    beta: f32,
+    c: &mut [f32],
+    epi: Option<&Epilogue<'_>>,
+) {
     assert!(a.len() >= m * k && b.len() >= n * k && c.len() >= m * n, "gemm_nt shape");
     record(GemmKind::Nt, m, n, k);
     if n == 1 {
@@ -272,16 +303,34 @@ pub fn gemm_nt(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c:
         for (i, ci) in c[..m].iter_mut().enumerate() {
             *ci = dot(&a[i * k..(i + 1) * k], &b[..k]) + if beta == 0.0 { 0.0 } else { beta * *ci };
         }
+        if let Some(epi) = epi {
+            epi(0, &mut c[..m]);
+        }
         return;
     }
     let sa = Strides { rs: k as isize, cs: 1 };
     let sb = Strides { rs: 1, cs: k as isize };
     let sc = Strides { rs: n as isize, cs: 1 };
-    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc, epi);
 }
 
 /// `C[m,n] = A[m,k]·B[k,n] + beta·C`.
 pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c: &mut [f32]) {
+    gemm_nn_epi(m, n, k, a, b, beta, c, None);
+}
+
+/// [`gemm_nn`] followed by a fused [`Epilogue`] on the rows of C.
+#[allow(clippy::too_many_arguments)]
+pub fn gemm_nn_epi(
+    m: usize,
+    n: usize,
+    k: usize,
+    a: &[f32],
+    b: &[f32],
+    beta: f32,
+    c: &mut [f32],
+    epi: Option<&Epilogue<'_>>,
+) {
     assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n, "gemm_nn shape");
     record(GemmKind::Nn, m, n, k);
     if k == 1 {
@@ -294,12 +343,15 @@ pub fn gemm_nn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c:
                 row.iter_mut().zip(&b[..n]).for_each(|(c, &bj)| *c = beta * *c + ai * bj);
             }
         }
+        if let Some(epi) = epi {
+            epi(0, &mut c[..m * n]);
+        }
         return;
     }
     let sa = Strides { rs: k as isize, cs: 1 };
     let sb = Strides { rs: n as isize, cs: 1 };
     let sc = Strides { rs: n as isize, cs: 1 };
-    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc, epi);
 }
 
 /// `C[m,n] = A[k,m]ᵀ·B[k,n] + beta·C` (weight gradient `dW = dZᵀ·X`).
@@ -323,7 +375,7 @@ pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c:
     let sa = Strides { rs: 1, cs: m as isize };
     let sb = Strides { rs: n as isize, cs: 1 };
     let sc = Strides { rs: n as isize, cs: 1 };
-    sgemm((m, k, n), a, sa, b, sb, beta, c, sc);
+    sgemm((m, k, n), a, sa, b, sb, beta, c, sc, None);
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@
 //! `dX = dZ·W`. All buffers live in an [`MlpCache`] sized for a maximum batch.
 
 use crate::activation::{act_backward, bias_act_forward, bias_grad, Activation};
-use crate::gemm::{gemm_nn, gemm_nt, gemm_tn};
+use crate::gemm::{gemm_nn, gemm_nn_epi, gemm_nt_epi, gemm_tn};
 use rand::Rng;
 
 /// One dense layer's shape and where its parameters live.
@@ -105,9 +105,9 @@ impl Mlp {
             let (done, rest) = cache.acts.split_at_mut(l);
             let input: &[f32] = if l == 0 { x } else { &done[l - 1] };
             let y = &mut rest[0][..n * layer.out];
-            let w = &params[layer.w..layer.b];
-            gemm_nt(n, layer.out, layer.inp, input, w, 0.0, y);
-            bias_act_forward(y, &params[layer.b..layer.b + layer.out], layer.act);
+            let (w, bias) = (&params[layer.w..layer.b], &params[layer.b..layer.b + layer.out]);
+            let epi = |_: usize, rows: &mut [f32]| bias_act_forward(rows, bias, layer.act);
+            gemm_nt_epi(n, layer.out, layer.inp, input, w, 0.0, y, Some(&epi));
         }
     }
 
@@ -123,11 +123,15 @@ impl Mlp {
         mut grads: Option<&mut [f32]>,
         dx: Option<&mut [f32]>,
     ) {
+        if let Some(top) = self.layers.last() {
+            let l = self.layers.len() - 1;
+            act_backward(&mut cache.deltas[l][..n * top.out], &cache.acts[l][..n * top.out], top.act);
+        }
+        // Invariant: deltas[l] holds dZ_l = ∂L/∂Y_l ⊙ f_l' (fused into the dX product below).
         for l in (0..self.layers.len()).rev() {
             let layer = &self.layers[l];
             let (lo, hi) = cache.deltas.split_at_mut(l);
             let dz = &mut hi[0][..n * layer.out];
-            act_backward(dz, &cache.acts[l][..n * layer.out], layer.act);
             let input: &[f32] = if l == 0 { x } else { &cache.acts[l - 1][..n * layer.inp] };
             if let Some(g) = grads.as_deref_mut() {
                 let (gw, gb) = g[layer.w..layer.b + layer.out].split_at_mut(layer.out * layer.inp);
@@ -136,7 +140,12 @@ impl Mlp {
             }
             let w = &params[layer.w..layer.b];
             if l > 0 {
-                gemm_nn(n, layer.inp, layer.out, dz, w, 0.0, &mut lo[l - 1][..n * layer.inp]);
+                let (y_prev, act_prev) = (&cache.acts[l - 1], self.layers[l - 1].act);
+                let d = layer.inp;
+                let epi = |r0: usize, rows: &mut [f32]| {
+                    act_backward(rows, &y_prev[r0 * d..r0 * d + rows.len()], act_prev)
+                };
+                gemm_nn_epi(n, layer.inp, layer.out, dz, w, 0.0, &mut lo[l - 1][..n * layer.inp], Some(&epi));
             }
         }
         if let (Some(dx), Some(first)) = (dx, self.layers.first()) {

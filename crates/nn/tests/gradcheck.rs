@@ -101,3 +101,33 @@ fn tanh_gaussian_backward_matches_finite_differences() {
         assert!((fd - dh[i] as f64).abs() < 1e-2 * (1.0 + fd.abs()), "entry {i}: fd {fd} vs {}", dh[i]);
     }
 }
+
+#[test]
+fn forward_backward_split_across_threads_matches_serial() {
+    let spec = NetSpec::Branched {
+        inp: 40,
+        branches: vec![(vec![0..10], vec![128]), (vec![10..40], vec![128])],
+        hidden: vec![256],
+        out: 36,
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(8);
+    let net = Network::new(&spec, Activation::Tanh, &mut rng).expect("spec");
+    let n = 96;
+    let x: Vec<f32> = (0..n * 40).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let dy: Vec<f32> = (0..n * 36).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let run = || {
+        let mut cache = net.cache(n);
+        let y = net.forward(&x, n, &mut cache).to_vec();
+        net.output_grad_mut(&mut cache)[..n * 36].copy_from_slice(&dy);
+        let (mut g, mut dx) = (vec![0.0; net.num_params()], vec![0.0; n * 40]);
+        net.backward(&x, n, &mut cache, Some(&mut g), Some(&mut dx));
+        (y, g, dx)
+    };
+    let serial = run();
+    let pool = hexapod_nn::Threads::new(2).expect("pool");
+    let split = pool.install(run);
+    for (a, b) in [(&serial.0, &split.0), (&serial.1, &split.1), (&serial.2, &split.2)] {
+        let diff = a.iter().zip(b.iter()).map(|(p, q)| (p - q).abs()).fold(0.0, f32::max);
+        assert!(diff < 1e-4, "serial vs split differ by {diff}");
+    }
+}
