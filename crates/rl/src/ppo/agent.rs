@@ -324,3 +324,17 @@ impl Ppo {
         crate::export::export_policy(path, &meta, &self.actor, norm)
     }
 }
+
+impl PpoLosses {
+    /// Named scalars for logging (CleanRL names and prefixes).
+    pub fn scalars(&self) -> Vec<(&'static str, f32)> {
+        vec![
+            ("losses/policy_loss", self.pg_loss),
+            ("losses/value_loss", self.v_loss),
+            ("losses/entropy", self.entropy),
+            ("losses/approx_kl", self.approx_kl),
+            ("losses/clipfrac", self.clipfrac),
+            ("losses/grad_norm", self.grad_norm),
+        ]
+    }
+}

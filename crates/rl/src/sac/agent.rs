@@ -299,3 +299,18 @@ impl Sac {
         crate::export::export_policy(path, &meta, &self.actor, None)
     }
 }
+
+impl SacLosses {
+    /// Named scalars for logging (CleanRL names and prefixes).
+    pub fn scalars(&self) -> Vec<(&'static str, f32)> {
+        vec![
+            ("losses/qf1_loss", self.critic.qf1_loss),
+            ("losses/qf2_loss", self.critic.qf2_loss),
+            ("losses/qf1_values", self.critic.qf1_mean),
+            ("losses/actor_loss", self.actor_loss),
+            ("losses/alpha_loss", self.alpha_loss),
+            ("losses/alpha", self.alpha),
+            ("losses/log_pi", self.log_pi),
+        ]
+    }
+}

@@ -251,3 +251,16 @@ impl Td3 {
         crate::export::export_policy(path, &meta, &self.actor, None)
     }
 }
+
+impl Td3Losses {
+    /// Named scalars for logging (the actor loss only on delayed-update steps).
+    pub fn scalars(&self) -> Vec<(&'static str, f32)> {
+        let mut v = vec![
+            ("losses/qf1_loss", self.critic.qf1_loss),
+            ("losses/qf2_loss", self.critic.qf2_loss),
+            ("losses/qf1_values", self.critic.qf1_mean),
+        ];
+        v.extend(self.actor_loss.map(|l| ("losses/actor_loss", l)));
+        v
+    }
+}
