@@ -28,6 +28,8 @@ pub struct EvalArgs {
     pub json: Option<PathBuf>,
     /// Where to write the first episode's trace (others get `_<k>` suffixes).
     pub trace: Option<PathBuf>,
+    /// Complete eval folder for `hexapod report`.
+    pub out_dir: Option<PathBuf>,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -96,6 +98,9 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         for (k, ep) in eps.iter().enumerate() {
             ep.trace.write_csv(&trace_path(base, k))?;
         }
+    }
+    if let Some(dir) = &a.out_dir {
+        hexapod_train::artifacts::write_eval_dir(dir, &file, &eps)?;
     }
     let value = serde_json::to_value(&file)?;
     if let Some(p) = &a.json {

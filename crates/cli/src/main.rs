@@ -5,6 +5,7 @@ mod cmd_demo;
 mod cmd_eval;
 mod cmd_gait;
 mod cmd_model;
+mod cmd_report;
 mod cmd_terrain;
 mod cmd_train;
 mod fsutil;
@@ -98,6 +99,18 @@ enum Command {
         /// Write per-step traces (CSV) here; episode k > 0 gets a `_k` suffix.
         #[arg(long)]
         trace: Option<PathBuf>,
+        /// Write a complete eval folder (eval.json, traces, terrain, obstacle) for `hexapod report`.
+        #[arg(long)]
+        out_dir: Option<PathBuf>,
+    },
+    /// Figures (PNG + SVG) and a results page from run and eval folders.
+    Report {
+        /// Run folders, eval folders, or folders holding them.
+        #[arg(required = true)]
+        inputs: Vec<PathBuf>,
+        /// Output folder.
+        #[arg(long, default_value = "report")]
+        out: PathBuf,
     },
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
@@ -198,18 +211,17 @@ fn run(cli: Cli) -> Result<()> {
         Command::Train { config, out, resume, sets } => {
             cmd_train::run(cmd_train::TrainArgs { config, out, resume, sets }).map(|_| ())
         }
-        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace } => {
-            let v = cmd_eval::run(cmd_eval::EvalArgs {
-                policy,
-                task,
-                controller,
-                preset,
-                episodes,
-                seed,
-                json,
-                trace,
-            })?;
+        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir } => {
+            let args =
+                cmd_eval::EvalArgs { policy, task, controller, preset, episodes, seed, json, trace, out_dir };
+            let v = cmd_eval::run(args)?;
             print_json(&v["summary"])
+        }
+        Command::Report { inputs, out } => {
+            for f in cmd_report::run(&inputs, &out)? {
+                println!("{}", f.display());
+            }
+            Ok(())
         }
         Command::Demo { out } => cmd_demo::run(&out),
         Command::Gait { terrain, seconds, preset, sets, .. } => {

@@ -3,6 +3,7 @@
 //! and deterministic evaluation of policies and the tripod baseline.
 
 pub mod adapter;
+pub mod artifacts;
 pub mod config;
 pub mod driver;
 pub mod evaluate;
