@@ -20,8 +20,25 @@ const HALF_LOG_2PI: f32 = 0.918_938_5;
 
 /// `log(1 − tanh² u)` without cancellation.
 pub fn log1m_tanh_sq(u: f32) -> f32 {
-    let softplus = |x: f32| if x > 20.0 { x } else { x.exp().ln_1p() };
-    2.0 * (std::f32::consts::LN_2 - u - softplus(-2.0 * u))
+    tanh_and_log1m_tanh_sq(u).1
+}
+
+/// `(tanh u, log(1 − tanh² u))` from one exponential: with `e = exp(−2|u|)`,
+/// `tanh u = sign(u)(1 − e)/(1 + e)` and `log(1 − tanh² u) = 2(log 2 − |u| − log(1 + e))`.
+pub fn tanh_and_log1m_tanh_sq(u: f32) -> (f32, f32) {
+    let au = u.abs();
+    let e = (-2.0 * au).exp();
+    let t = ((1.0 - e) / (1.0 + e)).copysign(u);
+    (t, 2.0 * (std::f32::consts::LN_2 - au - e.ln_1p()))
+}
+
+/// Per-row values the backward pass reuses: `σ_j` and `∂ℓ_j/∂h_j`.
+#[derive(Debug)]
+pub struct RowAux<'a> {
+    /// `σ = exp ℓ`, length d.
+    pub std: &'a mut [f32],
+    /// `∂ℓ/∂h = ½(ℓ_max − ℓ_min)(1 − tanh² h)`, length d.
+    pub dls_dh: &'a mut [f32],
 }
 
 /// The squashed log-std `ℓ(h)`.
@@ -37,26 +54,55 @@ pub fn sample_row(head: &[f32], eps: &[f32], a: &mut [f32]) -> f32 {
     let mut logp = 0.0;
     for j in 0..d {
         let ls = squash_log_std(h[j]);
-        let u = mu[j] + ls.exp() * eps[j];
-        a[j] = u.tanh();
-        logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m_tanh_sq(u);
+        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + ls.exp() * eps[j]);
+        a[j] = t;
+        logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;
     }
     logp
 }
 
-/// Backward of [`sample_row`]: writes `∂L/∂head` (`[∂μ ‖ ∂h]`) from `g_a` (length d) and `g_p`.
-pub fn backward_row(head: &[f32], eps: &[f32], a: &[f32], g_a: &[f32], g_p: f32, d_head: &mut [f32]) {
+/// [`sample_row`] that also stores `σ` and `∂ℓ/∂h` for [`backward_row_aux`].
+pub fn sample_row_aux(head: &[f32], eps: &[f32], a: &mut [f32], aux: RowAux<'_>) -> f32 {
     let d = a.len();
-    let h = &head[d..];
+    let (mu, h) = head.split_at(d);
+    let half_range = 0.5 * (LOG_STD_MAX - LOG_STD_MIN);
+    let mut logp = 0.0;
+    for j in 0..d {
+        let th = h[j].tanh();
+        let ls = LOG_STD_MIN + half_range * (th + 1.0);
+        let std = ls.exp();
+        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + std * eps[j]);
+        (a[j], aux.std[j], aux.dls_dh[j]) = (t, std, half_range * (1.0 - th * th));
+        logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;
+    }
+    logp
+}
+
+/// Backward of [`sample_row_aux`] without transcendental functions.
+pub fn backward_row_aux(
+    eps: &[f32],
+    a: &[f32],
+    std: &[f32],
+    dls_dh: &[f32],
+    g_a: &[f32],
+    g_p: f32,
+    d_head: &mut [f32],
+) {
+    let d = a.len();
     let (d_mu, d_h) = d_head.split_at_mut(d);
     for j in 0..d {
         let g_u = g_a[j] * (1.0 - a[j] * a[j]) + 2.0 * a[j] * g_p;
-        let ls = squash_log_std(h[j]);
-        let d_ls = g_u * ls.exp() * eps[j] - g_p;
-        let th = h[j].tanh();
         d_mu[j] = g_u;
-        d_h[j] = d_ls * 0.5 * (LOG_STD_MAX - LOG_STD_MIN) * (1.0 - th * th);
+        d_h[j] = (g_u * std[j] * eps[j] - g_p) * dls_dh[j];
     }
+}
+
+/// Backward of [`sample_row`] (allocating; the learner uses [`backward_row_aux`]): writes `∂L/∂head` (`[∂μ ‖ ∂h]`) from `g_a` (length d) and `g_p`.
+pub fn backward_row(head: &[f32], eps: &[f32], a: &[f32], g_a: &[f32], g_p: f32, d_head: &mut [f32]) {
+    let d = a.len();
+    let (mut std, mut dls_dh, mut a2) = (vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+    sample_row_aux(head, eps, &mut a2, RowAux { std: &mut std, dls_dh: &mut dls_dh });
+    backward_row_aux(eps, a, &std, &dls_dh, g_a, g_p, d_head);
 }
 
 /// Deterministic action `tanh μ` of one row (evaluation).

@@ -6,13 +6,14 @@
 //! (eq. 11) → Polyak targets.
 
 use super::config::SacConfig;
+use super::head::{backward_rows, sample_rows, HeadRows};
 use super::update::{actor_objective, alpha_loss, soft_q_target};
 use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::critic::{ActorQ, CriticLosses, TwinCritic};
 use crate::offpolicy::{OffPolicyAgent, Policy};
 use crate::replay::Batch;
 use crate::RlError;
-use hexapod_nn::tanh_gaussian::{backward_row, mean_action_row, sample_row};
+use hexapod_nn::tanh_gaussian::{mean_action_row, sample_row};
 use hexapod_nn::{Activation, Adam, AdamConfig, NetCache, Network, Threads};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -42,7 +43,21 @@ struct Scratch {
     min_q: Vec<f32>,
     y: Vec<f32>,
     da: Vec<f32>,
+    std: Vec<f32>,
+    dls_dh: Vec<f32>,
     act_noise: Vec<f32>,
+}
+
+impl Scratch {
+    fn rows(&mut self, n: usize, a: usize) -> HeadRows<'_> {
+        HeadRows {
+            eps: &self.eps[..n * a],
+            act: &mut self.act[..n * a],
+            logp: &mut self.logp[..n],
+            std: &mut self.std[..n * a],
+            dls_dh: &mut self.dls_dh[..n * a],
+        }
+    }
 }
 
 /// The SAC learner state.
@@ -89,6 +104,8 @@ impl Sac {
             min_q: vec![0.0; b],
             y: vec![0.0; b],
             da: vec![0.0; b * act_dim],
+            std: vec![0.0; b * act_dim],
+            dls_dh: vec![0.0; b * act_dim],
             act_noise: vec![0.0; act_dim],
         };
         Ok(Self {
@@ -135,11 +152,7 @@ impl Sac {
             }
         }
         let head = self.actor.forward(obs, n, &mut self.actor_cache);
-        for i in 0..n {
-            let h = &head[i * 2 * a..(i + 1) * 2 * a];
-            self.s.logp[i] =
-                sample_row(h, &self.s.eps[i * a..(i + 1) * a], &mut self.s.act[i * a..(i + 1) * a]);
-        }
+        sample_rows(head, self.s.rows(n, a), a);
     }
 
     /// ŷ for the batch into `s.y` (eq. 5).
@@ -171,12 +184,10 @@ impl Sac {
         let mean_q = self.critics.action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
         let mean_logp = self.s.logp[..n].iter().sum::<f32>() / n as f32;
         let gp = alpha / n as f32;
-        let (head, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
-        for i in 0..n {
-            let (r, r2) = (i * a..(i + 1) * a, i * 2 * a..(i + 1) * 2 * a);
-            let (eps, act, da) = (&self.s.eps[r.clone()], &self.s.act[r.clone()], &self.s.da[r]);
-            backward_row(&head[r2.clone()], eps, act, da, gp, &mut d_head[r2]);
-        }
+        let (_, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
+        let da = std::mem::take(&mut self.s.da);
+        backward_rows(&self.s.rows(n, a), &da, gp, d_head, a);
+        self.s.da = da;
         self.actor.backward(obs, n, &mut self.actor_cache, Some(&mut self.actor_grads), None);
         (actor_objective(alpha, mean_logp, mean_q), mean_logp)
     }

@@ -2,6 +2,7 @@
 
 mod agent;
 mod config;
+mod head;
 pub mod update;
 
 pub use agent::{Sac, SacLosses};
