@@ -5,6 +5,39 @@
 //! the final observation kept for bootstrapping truncations). Training loops are library
 //! functions driven in chunks by the caller ([`OffPolicyTrainer::run`], [`ppo::PpoTrainer`]),
 //! with a hook receiving episode ends and per-update losses.
+//!
+//! A training run as a CLI would drive it (SAC on the pendulum, tiny budget):
+//!
+//! ```
+//! use hexapod_rl::{checkpoint, evaluate, ActorArch, OffPolicyTrainer, Pendulum, ReplayConfig, Sac, SacConfig, TrainEvent, VecEnv};
+//! use std::ops::ControlFlow;
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let mut env = Pendulum::new(2);
+//! let cfg = SacConfig {
+//!     replay: ReplayConfig { buffer_size: 10_000, batch_size: 32, learning_starts: 100, updates_per_step: 1 },
+//!     actor: ActorArch::Mlp { hidden: vec![32, 32] },
+//!     critic_hidden: vec![32, 32],
+//!     ..SacConfig::default()
+//! };
+//! let mut sac = Sac::new(cfg.clone(), env.obs_dim(), env.act_dim(), 1)?;
+//! let mut trainer = OffPolicyTrainer::new(cfg.replay.clone(), &mut env, cfg.seed)?;
+//! for _chunk in 0..2 {
+//!     trainer.run(&mut sac, &mut env, 100, &mut |ev| {
+//!         if let TrainEvent::Update { updates, losses, .. } = ev {
+//!             if updates % 50 == 0 {
+//!                 let _scalars = losses.scalars(); // log "losses/qf1_loss", ...
+//!             }
+//!         }
+//!         ControlFlow::Continue(())
+//!     })?;
+//!     let path = std::env::temp_dir().join("hexapod-rl-doc.safetensors");
+//!     checkpoint::save(&path, &[&sac, &trainer, &trainer.replay], Default::default())?;
+//! }
+//! let score = evaluate(&mut sac, &mut Pendulum::new(2), 2, 99)?;
+//! assert_eq!(score.returns.len(), 2);
+//! # Ok(())
+//! # }
+//! ```
 
 // Index loops over several parallel row-major buffers read clearer than zipped iterators;
 // one-element lists of column ranges are the branch-input API, not a typo.

@@ -101,18 +101,14 @@ impl Ppo {
         })
     }
 
-    /// Normalised copy of `n` observation rows (identity if normalisation is off).
-    pub fn normalize<'b>(&'b mut self, obs: &[f32], n: usize) -> &'b [f32] {
+    /// Writes the normalised `n` observation rows into `out` (a copy if normalisation is off).
+    pub fn normalize_into(&self, obs: &[f32], n: usize, out: &mut [f32]) {
         let d = self.obs_norm.mean.len();
-        if self.norm_buf.len() < n * d {
-            self.norm_buf.resize(n * d, 0.0);
-        }
         if self.cfg.normalize_obs {
-            self.obs_norm.apply(obs, n, &mut self.norm_buf);
+            self.obs_norm.apply(obs, n, out);
         } else {
-            self.norm_buf[..n * d].copy_from_slice(&obs[..n * d]);
+            out[..n * d].copy_from_slice(&obs[..n * d]);
         }
-        &self.norm_buf[..n * d]
     }
 
     fn ensure_cache(&mut self, n: usize) {
@@ -262,16 +258,9 @@ impl Policy for Ppo {
     /// `clip(μ(x̂), −1, 1)` with the current observation statistics.
     fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
         self.ensure_cache(n);
-        let d = self.obs_norm.mean.len();
         let mut x = std::mem::take(&mut self.norm_buf);
-        if x.len() < n * d {
-            x.resize(n * d, 0.0);
-        }
-        if self.cfg.normalize_obs {
-            self.obs_norm.apply(obs, n, &mut x);
-        } else {
-            x[..n * d].copy_from_slice(&obs[..n * d]);
-        }
+        x.resize(n * self.obs_norm.mean.len(), 0.0);
+        self.normalize_into(obs, n, &mut x);
         let mu = self.actor.forward(&x, n, &mut self.caches[0]);
         out[..mu.len()].iter_mut().zip(mu).for_each(|(o, m)| *o = m.clamp(-1.0, 1.0));
         self.norm_buf = x;

@@ -71,6 +71,8 @@ impl Rollout {
 #[derive(Clone, Debug)]
 struct StepScratch {
     obs: Vec<f32>,
+    xn: Vec<f32>,
+    xf: Vec<f32>,
     act: Vec<f32>,
     clipped: Vec<f32>,
     logp: Vec<f32>,
@@ -100,6 +102,8 @@ impl PpoTrainer {
         let mut obs = vec![0.0; n * o];
         env.reset(seed, &mut obs)?;
         let s = StepScratch {
+            xn: vec![0.0; obs.len()],
+            xf: vec![0.0; obs.len()],
             obs,
             act: vec![0.0; n * a],
             clipped: vec![0.0; n * a],
@@ -150,17 +154,17 @@ impl PpoTrainer {
             if ppo.cfg.normalize_obs {
                 ppo.obs_norm.update(&s.obs, n);
             }
-            let x = ppo.normalize(&s.obs, n).to_vec();
-            ppo.sample(&x, n, &mut s.act, &mut s.logp, &mut s.val);
+            ppo.normalize_into(&s.obs, n, &mut s.xn);
+            ppo.sample(&s.xn, n, &mut s.act, &mut s.logp, &mut s.val);
             s.clipped.iter_mut().zip(&s.act).for_each(|(c, v)| *c = v.clamp(-1.0, 1.0));
             env.step(&s.clipped, &mut s.step)?;
             if s.step.truncated.iter().any(|&b| b) {
-                let xf = ppo.normalize(&s.step.final_obs, n).to_vec();
-                ppo.values(&xf, n, &mut s.final_val);
+                ppo.normalize_into(&s.step.final_obs, n, &mut s.xf);
+                ppo.values(&s.xf, n, &mut s.final_val);
             }
             for i in 0..n {
                 let k = i * t_max + t;
-                ro.obs[k * o..(k + 1) * o].copy_from_slice(&x[i * o..(i + 1) * o]);
+                ro.obs[k * o..(k + 1) * o].copy_from_slice(&s.xn[i * o..(i + 1) * o]);
                 ro.act[k * a..(k + 1) * a].copy_from_slice(&s.act[i * a..(i + 1) * a]);
                 (ro.logp[k], ro.val[k], ro.done[k]) = (s.logp[i], s.val[i], s.step.done(i));
                 let boot = s.step.truncated[i] && !s.step.terminated[i];
@@ -188,8 +192,8 @@ impl PpoTrainer {
     /// GAE over each env's slice, bootstrapped with `V(s_T)`.
     fn advantages(&mut self, ppo: &mut Ppo) {
         let (n, t) = (self.rollout.num_envs, self.rollout.num_steps);
-        let x = ppo.normalize(&self.s.obs, n).to_vec();
-        ppo.values(&x, n, &mut self.s.val);
+        ppo.normalize_into(&self.s.obs, n, &mut self.s.xn);
+        ppo.values(&self.s.xn, n, &mut self.s.val);
         let (g, l) = (ppo.cfg.gamma, ppo.cfg.gae_lambda);
         let ro = &mut self.rollout;
         for i in 0..n {
