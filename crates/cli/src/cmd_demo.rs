@@ -1,28 +1,82 @@
-//! `hexapod demo`: the first thing a new user runs.
+//! `hexapod demo`: the first thing a new user runs. Evaluates the shipped policies
+//! (`policies/<task>/`) and the tripod-gait baseline on the three tasks, on held-out terrain
+//! seeds, and writes the report with the shipped training curves (`policies/curves/`).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use hexapod_sim::gait::TripodParams;
-use serde_json::json;
 
-use crate::cmd_gait;
-use crate::fsutil::write_atomic;
+use crate::cmd_eval::{self, EvalArgs};
+use crate::cmd_report;
 
-/// Walk both tripod presets on flat ground and write their summaries under `out`.
-pub fn run(out: &Path) -> Result<()> {
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create `{}`", out.display()))?;
-    let mut rows = Vec::new();
-    for (name, p) in [("stock", TripodParams::default()), ("fast", TripodParams::fast())] {
-        let s = cmd_gait::run(p.clone(), 10.0)?;
-        println!(
-            "tripod gait `{name}` on flat ground: {:.3} m/s (nominal {:.3}), drift {:.3} m, roll/pitch std {:.4}/{:.4} rad, falls {}",
-            s.mean_speed_mps, s.nominal_speed_mps, s.lateral_drift_m, s.roll_std_rad, s.pitch_std_rad, s.falls
-        );
-        rows.push(json!({"preset": name, "params": p, "stats": s}));
+/// Demo settings.
+pub struct DemoArgs {
+    /// Output folder.
+    pub out: PathBuf,
+    /// Folder of shipped policies.
+    pub policies: PathBuf,
+    /// Episodes per task and controller.
+    pub episodes: usize,
+    /// Seed of the evaluation terrains.
+    pub seed: u64,
+}
+
+fn eval_into(dir: &Path, a: EvalArgs) -> Result<()> {
+    let label = format!("{} on {}", a.controller, a.task);
+    let v = cmd_eval::run(EvalArgs { out_dir: Some(dir.to_path_buf()), ..a })?;
+    let s = &v["summary"];
+    let get = |k: &str| s[k]["mean"].as_f64().map(|x| format!("{x:.3}")).unwrap_or_else(|| "—".into());
+    let sum = |k: &str| s[k]["sum"].as_f64().map(|x| format!("{x:.0}")).unwrap_or_else(|| "—".into());
+    println!(
+        "{label:28} speed {} m/s  lateral {} m  roll/pitch std {}/{} rad  falls {}  success {}/{}",
+        get("mean_speed_mps"),
+        get("lateral_deviation_max_m"),
+        get("roll_std_rad"),
+        get("pitch_std_rad"),
+        sum("falls"),
+        sum("success"),
+        s["success"]["n"]
+    );
+    Ok(())
+}
+
+/// Run the demo.
+pub fn run(d: DemoArgs) -> Result<()> {
+    let runs = d.out.join("evals");
+    std::fs::create_dir_all(&runs).with_context(|| format!("cannot create `{}`", runs.display()))?;
+    let mut inputs = vec![runs.clone()];
+    for task in ["walk", "avoid-pit", "avoid-slope"] {
+        let base = EvalArgs {
+            policy: None,
+            task: task.into(),
+            controller: "tripod".into(),
+            preset: "fast".into(),
+            episodes: d.episodes,
+            seed: d.seed,
+            json: None,
+            trace: None,
+            out_dir: None,
+        };
+        let policy_dir = d.policies.join(task);
+        if cmd_eval::policy_file(&policy_dir).is_ok() {
+            let a = EvalArgs { policy: Some(policy_dir), controller: "policy".into(), ..base.clone() };
+            eval_into(&runs.join(format!("{task}_policy")), a)?;
+        } else {
+            println!("{task:28} no shipped policy in {}", policy_dir.display());
+        }
+        eval_into(&runs.join(format!("{task}_tripod")), base)?;
     }
-    let path = out.join("tripod_flat.json");
-    write_atomic(&path, serde_json::to_string_pretty(&rows)?.as_bytes())?;
-    println!("demo results written to {}", path.display());
+    let curves = d.policies.join("curves");
+    if curves.is_dir() {
+        inputs.push(curves);
+    }
+    let files = cmd_report::run(&inputs, &d.out)?;
+    let md = files.iter().find(|f| f.extension().is_some_and(|e| e == "md"));
+    println!(
+        "report: {} ({} files in {})",
+        md.map(|p| p.display().to_string()).unwrap_or_default(),
+        files.len(),
+        d.out.display()
+    );
     Ok(())
 }

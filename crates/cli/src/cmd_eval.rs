@@ -11,6 +11,7 @@ use hexapod_train::evaluate::{evaluate, Controller, PolicyController, TripodCont
 use crate::fsutil::write_atomic;
 
 /// Arguments of `hexapod eval`.
+#[derive(Clone)]
 pub struct EvalArgs {
     /// Policy folder or file (ignored with `--controller tripod`).
     pub policy: Option<PathBuf>,

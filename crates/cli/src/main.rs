@@ -37,6 +37,15 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "report")]
         out: PathBuf,
+        /// Folder of shipped policies (policies/<task>/, policies/curves/).
+        #[arg(long, default_value = "policies")]
+        policies: PathBuf,
+        /// Episodes per task and controller.
+        #[arg(long, default_value_t = 20)]
+        episodes: usize,
+        /// Seed of the evaluation terrains (never used in training).
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
     },
     /// Benchmarks printing JSON.
     Bench {
@@ -223,7 +232,9 @@ fn run(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Demo { out } => cmd_demo::run(&out),
+        Command::Demo { out, policies, episodes, seed } => {
+            cmd_demo::run(cmd_demo::DemoArgs { out, policies, episodes, seed })
+        }
         Command::Gait { terrain, seconds, preset, sets, .. } => {
             if terrain != "flat" {
                 bail!("--terrain `{terrain}`: only `flat` is available for the open-loop gait command");

@@ -1,0 +1,158 @@
+//! The `hexapod` binary end to end: bad input, Ctrl-C during training, eval + report.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+fn hexapod(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hexapod")).args(args).output().expect("run hexapod")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hexapod-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn configs() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs")
+}
+
+fn assert_clean_error(out: &Output, needle: &str) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "succeeded: {err}");
+    assert!(!err.contains("panicked"), "panic: {err}");
+    assert!(err.contains(needle), "error does not mention `{needle}`: {err}");
+}
+
+#[test]
+fn bad_input_gives_one_line_errors_and_no_partial_files() {
+    let d = tmp("bad");
+    std::fs::create_dir_all(&d).expect("dir");
+    let out = hexapod(&["model", "export", "--out", "/nonexistent-dir/x.xml"]);
+    assert_clean_error(&out, "/nonexistent-dir/x.xml");
+    assert_clean_error(&hexapod(&["frobnicate"]), "frobnicate");
+    assert_clean_error(&hexapod(&["gait", "--set", "stride=abc"]), "stride");
+    assert_clean_error(
+        &hexapod(&["terrain", "--kind", "pit", "--out", "x.png", "--set", "pit.depth_m=-1"]),
+        "pit.depth_m",
+    );
+    let bad = d.join("bad.toml");
+    std::fs::write(&bad, "algo = \"sac\"\ntotal_stepz = 3\n").expect("write");
+    let out = hexapod(&[
+        "train",
+        "--config",
+        bad.to_str().unwrap_or_default(),
+        "--out",
+        d.join("run").to_str().unwrap_or_default(),
+    ]);
+    assert_clean_error(&out, "total_stepz");
+    assert!(!d.join("run").exists(), "a rejected config must not create the run folder");
+    let entries: Vec<_> =
+        std::fs::read_dir(&d).expect("dir").filter_map(|e| e.ok()).map(|e| e.file_name()).collect();
+    assert!(entries.iter().all(|n| !n.to_string_lossy().ends_with(".part")), "{entries:?}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn sigint_during_training_leaves_a_complete_loadable_checkpoint() {
+    let d = tmp("kill");
+    let cfg = configs().join("sac_walk_quick.toml");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hexapod"))
+        .args([
+            "train",
+            "--config",
+            cfg.to_str().unwrap_or_default(),
+            "--out",
+            d.to_str().unwrap_or_default(),
+        ])
+        .args(["--set", "total_steps=1000000", "--set", "checkpoint_every=1000000"])
+        .spawn()
+        .expect("spawn");
+    // Wait until the run is past its first evaluation (it is learning), then interrupt.
+    let t0 = Instant::now();
+    while !d.join("eval_best.json").exists() && t0.elapsed() < Duration::from_secs(120) {
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    let pid = child.id().to_string();
+    let status = Command::new("kill").args(["-INT", &pid]).status().expect("kill");
+    assert!(status.success());
+    let exit = child.wait().expect("wait");
+    assert!(exit.success(), "interrupted run must exit cleanly: {exit:?}");
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("checkpoint.json")).expect("state"))
+            .expect("json");
+    assert_eq!(state["stopped"], true);
+    let steps = state["env_steps"].as_u64().expect("steps");
+    assert!(steps > 0 && steps < 1_000_000);
+    // The checkpoint loads: resuming with a budget just above continues from it.
+    let out = hexapod(&[
+        "train",
+        "--resume",
+        d.to_str().unwrap_or_default(),
+        "--set",
+        &format!("total_steps={}", steps + 10),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn eval_and_report_produce_every_figure() {
+    let d = tmp("report");
+    for task in ["walk", "avoid-pit", "avoid-slope"] {
+        let dir = d.join(format!("evals/{task}"));
+        let out =
+            hexapod(&["eval", "--controller", "tripod", "--task", task, "--episodes", "2", "--seed", "5"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let out = hexapod(&[
+            "eval",
+            "--controller",
+            "tripod",
+            "--task",
+            task,
+            "--episodes",
+            "1",
+            "--out-dir",
+            dir.to_str().unwrap_or_default(),
+        ]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    }
+    let cfg = configs().join("sac_walk_quick.toml");
+    let run = d.join("run");
+    let out = hexapod(&[
+        "train",
+        "--config",
+        cfg.to_str().unwrap_or_default(),
+        "--out",
+        run.to_str().unwrap_or_default(),
+        "--set",
+        "total_steps=1200",
+        "--set",
+        "sac.replay.learning_starts=1000",
+        "--set",
+        "eval_every=0",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rep = d.join("report");
+    let out = hexapod(&["report", d.to_str().unwrap_or_default(), "--out", rep.to_str().unwrap_or_default()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let figs = [
+        "fig08_training",
+        "fig09_speed",
+        "fig10_vertical_acc",
+        "fig11_roll",
+        "fig12_pitch",
+        "fig13_path_walk",
+        "fig14_path_pit",
+        "fig15_path_slope",
+    ];
+    for f in figs {
+        for ext in ["png", "svg"] {
+            let p = rep.join(format!("{f}.{ext}"));
+            assert!(std::fs::metadata(&p).map(|m| m.len() > 1000).unwrap_or(false), "{}", p.display());
+        }
+    }
+    assert!(std::fs::read_to_string(rep.join("report.md")).expect("md").contains("paper"));
+    let _ = std::fs::remove_dir_all(&d);
+}
