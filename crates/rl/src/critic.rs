@@ -118,7 +118,7 @@ impl QNet {
         loss
     }
 
-    /// Gradient of the last [`QNet::loss_grad`].
+    /// Gradient of the last loss evaluation ([`TwinCritic::loss_grad`]).
     pub fn grads(&self) -> &[f32] {
         &self.grads
     }

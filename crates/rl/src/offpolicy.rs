@@ -18,9 +18,9 @@ use std::ops::ControlFlow;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ReplayConfig {
-    /// Replay capacity [transitions] (default 10⁶, Haarnoja et al. 2018).
+    /// Replay capacity \[transitions\] (default 10⁶, Haarnoja et al. 2018).
     pub buffer_size: usize,
-    /// Minibatch size [transitions] (default 256).
+    /// Minibatch size \[transitions\] (default 256).
     pub batch_size: usize,
     /// Env transitions of uniform random actions before the first update (default 10⁴).
     pub learning_starts: u64,
@@ -61,7 +61,7 @@ pub enum TrainEvent<'a, L> {
         env_steps: u64,
         /// Undiscounted return.
         ret: f32,
-        /// Length [steps].
+        /// Length \[steps\].
         len: u32,
     },
     /// A gradient step happened.

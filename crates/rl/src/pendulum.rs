@@ -11,7 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f32::consts::PI;
 
-/// Episode length [steps].
+/// Episode length \[steps\].
 pub const MAX_STEPS: u32 = 200;
 const MAX_SPEED: f32 = 8.0;
 const MAX_TORQUE: f32 = 2.0;

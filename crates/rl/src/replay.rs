@@ -40,7 +40,7 @@ impl Batch {
 /// Ring buffer of transitions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReplayBuffer {
-    /// Capacity [transitions].
+    /// Capacity \[transitions\].
     pub capacity: usize,
     /// Observation width.
     pub obs_dim: usize,

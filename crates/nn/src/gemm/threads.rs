@@ -5,13 +5,13 @@ use std::sync::Once;
 
 static SINGLE_THREADED_MM: Once = Once::new();
 
-/// Forces `matrixmultiply` to use a single thread (its own pool would compete with ours).
+/// Forces `matrixmultiply` to use a single thread (its own pool would compete with ours; the
+/// thread count is [`Threads`]'s business). `matrixmultiply` reads `MATMUL_NUM_THREADS` once,
+/// at its first product, so this runs from [`crate::Network::new`] and [`Threads::new`].
 pub fn disable_matrixmultiply_threading() {
     SINGLE_THREADED_MM.call_once(|| {
-        if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
-            // SAFETY-free in edition 2021; called once, before the first product.
-            std::env::set_var("MATMUL_NUM_THREADS", "1");
-        }
+        // A safe function in edition 2021; it runs once, before any product reads the variable.
+        std::env::set_var("MATMUL_NUM_THREADS", "1");
     });
 }
 

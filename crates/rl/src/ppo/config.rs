@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct PpoConfig {
-    /// Rollout length per env per iteration [steps] (default 2048).
+    /// Rollout length per env per iteration \[steps\] (default 2048).
     pub num_steps: usize,
     /// Adam learning rate (default 3e-4).
     pub lr: f32,

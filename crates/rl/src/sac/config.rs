@@ -23,7 +23,7 @@ pub struct SacConfig {
     pub autotune: bool,
     /// Initial (or fixed, if `autotune` is false) temperature α (default 1.0, as SB3/CleanRL).
     pub init_alpha: f32,
-    /// Target entropy H₀ [nats]; `None` → −|A| (default).
+    /// Target entropy H₀ \[nats\]; `None` → −|A| (default).
     pub target_entropy: Option<f32>,
     /// Actor architecture (default plain `[256, 256]`; the paper's split needs the env layout).
     pub actor: ActorArch,
