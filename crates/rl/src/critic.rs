@@ -151,6 +151,20 @@ impl TwinCritic {
         })
     }
 
+    /// Grows the buffers if a batch of `n` rows does not fit (allocates only then).
+    pub fn ensure_batch(&mut self, n: usize) {
+        if self.q_out[0].len() >= n {
+            return;
+        }
+        let inp = self.obs_dim + self.act_dim;
+        for q in &mut self.q {
+            q.cache = q.net.cache(n);
+            q.dsa = vec![0.0; n * inp];
+        }
+        self.sa = vec![0.0; n * inp];
+        self.q_out = [vec![0.0; n], vec![0.0; n]];
+    }
+
     /// Writes `[s ‖ a]` rows into the input buffer.
     pub fn set_inputs(&mut self, obs: &[f32], act: &[f32], n: usize) {
         let (o, a) = (self.obs_dim, self.act_dim);

@@ -176,3 +176,19 @@ fn exported_policies_act_like_their_agents() {
     }
     std::fs::remove_file(&path).ok();
 }
+
+#[test]
+fn larger_batch_than_configured_grows_buffers() {
+    let rb = random_replay();
+    let mut sac = Sac::new(sac_config(), O, A, 1).expect("sac");
+    let mut b = Batch::new(100, O, A);
+    rb.sample(&mut sac.rng, &mut b);
+    let l = sac.update(&b);
+    assert!(l.critic.qf1_loss.is_finite());
+    let cfg = Td3Config {
+        replay: ReplayConfig { batch_size: 8, ..ReplayConfig::default() },
+        ..Td3Config::default()
+    };
+    let mut td3 = Td3::new(cfg, O, A, 1).expect("td3");
+    assert!(td3.update(&b).critic.qf1_loss.is_finite());
+}

@@ -210,6 +210,19 @@ impl Ppo {
     /// `update_epochs` shuffled passes of `num_minibatches` minibatches over a finished rollout.
     pub fn update(&mut self, ro: &Rollout) -> PpoLosses {
         let total = ro.len();
+        if self.mb.idx.len() != total {
+            // Rollout of another size than `new` was told (num_envs mismatch): resize once.
+            let (o, a, m) = (ro.obs_dim, self.act_dim, (total / self.cfg.num_minibatches.max(1)).max(1));
+            let z = |n: usize| vec![0.0; n];
+            self.mb = Minibatch {
+                idx: (0..total).collect(),
+                obs: z(m * o),
+                act: z(m * a),
+                logp: z(m),
+                adv: z(m),
+                ret: z(m),
+            };
+        }
         let m = self.mb.logp.len().min(total);
         self.ensure_cache(m);
         let mut last = PpoLosses::default();

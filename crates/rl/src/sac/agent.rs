@@ -49,6 +49,21 @@ struct Scratch {
 }
 
 impl Scratch {
+    fn new(b: usize, a: usize) -> Self {
+        let z = |n: usize| vec![0.0; n];
+        Self {
+            eps: z(b * a),
+            act: z(b * a),
+            logp: z(b),
+            min_q: z(b),
+            y: z(b),
+            da: z(b * a),
+            std: z(b * a),
+            dls_dh: z(b * a),
+            act_noise: z(a),
+        }
+    }
+
     fn rows(&mut self, n: usize, a: usize) -> HeadRows<'_> {
         HeadRows {
             eps: &self.eps[..n * a],
@@ -97,17 +112,7 @@ impl Sac {
         let b = cfg.replay.batch_size.max(1);
         let actor = cfg.actor.build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;
         let critics = TwinCritic::new(obs_dim, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
-        let s = Scratch {
-            eps: vec![0.0; b * act_dim],
-            act: vec![0.0; b * act_dim],
-            logp: vec![0.0; b],
-            min_q: vec![0.0; b],
-            y: vec![0.0; b],
-            da: vec![0.0; b * act_dim],
-            std: vec![0.0; b * act_dim],
-            dls_dh: vec![0.0; b * act_dim],
-            act_noise: vec![0.0; act_dim],
-        };
+        let s = Scratch::new(b, act_dim);
         Ok(Self {
             actor_opt: Adam::new(actor.num_params(), AdamConfig::with_lr(cfg.lr)),
             actor_cache: actor.cache(b),
@@ -213,6 +218,11 @@ impl Sac {
     }
 
     fn update_inner(&mut self, b: &Batch) -> SacLosses {
+        if self.s.logp.len() < b.n {
+            // A larger batch than configured: grow once instead of failing.
+            (self.s, self.actor_cache) = (Scratch::new(b.n, self.act_dim), self.actor.cache(b.n));
+            self.critics.ensure_batch(b.n);
+        }
         self.compute_targets(b);
         self.critics.set_inputs(&b.obs, &b.act, b.n);
         let critic = self.critics.fit(&self.s.y[..b.n]);

@@ -151,6 +151,13 @@ impl Td3 {
     }
 
     fn update_inner(&mut self, b: &Batch) -> Td3Losses {
+        if self.y.len() < b.n {
+            // A larger batch than configured: grow once instead of failing.
+            let (n, a) = (b.n, self.act_dim);
+            (self.cache, self.act, self.y, self.da) =
+                (self.actor.cache(n), vec![0.0; n * a], vec![0.0; n], vec![0.0; n * a]);
+            self.critics.ensure_batch(n);
+        }
         // Normal::new fails only for a negative or NaN std, which `max(0.0)` excludes.
         let _ = self.targets(b);
         self.critics.set_inputs(&b.obs, &b.act, b.n);
