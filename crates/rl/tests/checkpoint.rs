@@ -57,6 +57,27 @@ fn same_seed_gives_identical_weights_after_1000_updates() {
 }
 
 #[test]
+fn two_threads_are_deterministic_run_to_run() {
+    // Batch 256 and 256-wide layers, so that products are split across the two threads.
+    let cfg = SacConfig {
+        replay: ReplayConfig { batch_size: 256, ..ReplayConfig::default() },
+        critic_hidden: vec![64, 256],
+        ..sac_config()
+    };
+    let rb = random_replay();
+    let (mut a, mut b) = (Sac::new(cfg.clone(), O, A, 2).expect("sac"), Sac::new(cfg, O, A, 2).expect("sac"));
+    let mut batch = Batch::new(256, O, A);
+    for _ in 0..40 {
+        rb.sample(&mut a.rng, &mut batch);
+        a.update(&batch);
+        rb.sample(&mut b.rng, &mut batch);
+        b.update(&batch);
+    }
+    assert_eq!(a.actor.params, b.actor.params);
+    assert_eq!(a.critics.q[0].net.params, b.critics.q[0].net.params);
+}
+
+#[test]
 fn two_threads_match_one_thread_closely() {
     let rb = random_replay();
     let mut a = Sac::new(sac_config(), O, A, 1).expect("sac");
