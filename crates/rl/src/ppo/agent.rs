@@ -158,7 +158,7 @@ impl Ppo {
     }
 
     /// Loss gradients of one gathered minibatch of `m` rows into `grads`; returns metrics.
-    fn minibatch_grads(&mut self, m: usize) -> PpoLosses {
+    pub(super) fn minibatch_grads(&mut self, m: usize) -> PpoLosses {
         let (a, c) = (self.act_dim, &self.cfg);
         let (clip, ent_coef, vf) = (c.clip_coef, c.ent_coef, c.vf_coef);
         let mut out = PpoLosses::default();
@@ -190,6 +190,33 @@ impl Ppo {
         self.critic.backward(&self.mb.obs, m, &mut self.caches[1], Some(&mut self.grads[2]), None);
         out.entropy = gaussian_entropy(&self.log_std);
         out
+    }
+
+    /// Gathers the whole rollout as one minibatch in order (tests).
+    #[cfg(test)]
+    pub(super) fn gather_all(&mut self, ro: &Rollout) {
+        self.mb.idx = (0..ro.len()).collect();
+        self.gather(ro, 0, ro.len());
+    }
+
+    /// Copies of the three gradient vectors (tests).
+    #[cfg(test)]
+    pub(super) fn grads_snapshot(&self) -> [Vec<f32>; 3] {
+        self.grads.clone()
+    }
+
+    /// Reads parameter `i` of tensor `t` (actor, log-std, critic), optionally setting it (tests).
+    #[cfg(test)]
+    pub(super) fn param_mut(&mut self, t: usize, i: usize, set: Option<f32>) -> f32 {
+        let p = match t {
+            0 => &mut self.actor.params[i],
+            1 => &mut self.log_std[i],
+            _ => &mut self.critic.params[i],
+        };
+        if let Some(v) = set {
+            *p = v;
+        }
+        *p
     }
 
     /// Clips the global gradient norm to `max_grad_norm` and steps the three optimisers.

@@ -8,3 +8,6 @@ mod rollout;
 pub use agent::{Ppo, PpoLosses};
 pub use config::PpoConfig;
 pub use rollout::{PpoTrainer, Rollout};
+
+#[cfg(test)]
+mod tests;
