@@ -45,6 +45,20 @@ pub struct LearnerBench {
     pub sgemm_256_gflops: f64,
     /// Timed updates.
     pub steps: usize,
+    /// Updates per second of process CPU time divided by `threads` (Linux `/proc`, 10 ms
+    /// ticks). With one thread this is the rate an idle machine would give, even when other
+    /// processes share the CPU; with more threads idle workers make it approximate.
+    pub cpu_grad_steps_per_s: Option<f64>,
+}
+
+/// CPU seconds (user + system) of this process so far, from `/proc/self/stat` (ticks of 10 ms).
+fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name: state is field 3, utime 14, stime 15.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
 }
 
 fn random_batch(n: usize, o: usize, a: usize, rng: &mut ChaCha8Rng) -> Batch {
@@ -117,6 +131,7 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
     let (_, shapes) = record_shapes(|| sac.update(&batches[0]));
     // Median over ~0.25 s windows: robust to other processes on a shared machine.
     let (t0, mut steps, mut windows) = (Instant::now(), 0, Vec::new());
+    let cpu0 = process_cpu_seconds();
     while t0.elapsed().as_secs_f64() < seconds || windows.len() < 3 {
         let (tw, mut k) = (Instant::now(), 0);
         while tw.elapsed().as_secs_f64() < 0.25 || k < 2 {
@@ -125,6 +140,8 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         }
         windows.push(tw.elapsed().as_secs_f64() / k as f64);
     }
+    let cpu = process_cpu_seconds().zip(cpu0).map(|(c1, c0)| c1 - c0).filter(|c| *c > 0.0);
+    let cpu_rate = cpu.map(|c| steps as f64 / (c / threads.max(1) as f64));
     let per_step = median(&mut windows);
     let pool = Threads::new(threads)?;
     let floor = time_shapes(&shapes, &pool, (seconds / 3.0).max(0.2));
@@ -143,5 +160,6 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         nominal_mflop_per_step: (8.0 * ma + 28.0 * mc) * n as f64 / 1e6,
         sgemm_256_gflops: cube[0].flop() / cube_t / 1e9,
         steps,
+        cpu_grad_steps_per_s: cpu_rate,
     })
 }
