@@ -85,3 +85,12 @@ pub enum RlError {
     #[error("config: {0}")]
     Config(String),
 }
+
+/// Checks that `value` of the config field `name` lies in `[lo, hi]`.
+pub(crate) fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), RlError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(RlError::Config(format!("`{name}` = {value} outside [{lo}, {hi}]")))
+    }
+}

@@ -34,6 +34,14 @@ impl Default for ReplayConfig {
     }
 }
 
+impl ReplayConfig {
+    /// Rejects zero sizes.
+    pub fn validate(&self) -> Result<(), crate::RlError> {
+        crate::check_range("replay.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
+        crate::check_range("replay.batch_size", self.batch_size as f64, 1.0, f64::MAX)
+    }
+}
+
 /// What an off-policy learner exposes to the shared loop.
 pub trait OffPolicyAgent {
     /// Per-update metrics.

@@ -18,6 +18,15 @@ fn configs_fill_defaults_and_reject_unknown_fields() {
 }
 
 #[test]
+fn out_of_range_values_are_rejected_by_name() {
+    use hexapod_rl::{Ppo, Sac, Td3};
+    let err = Sac::new(SacConfig { gamma: 1.5, ..SacConfig::default() }, 3, 1, 1).expect_err("gamma");
+    assert!(err.to_string().contains("gamma"), "{err}");
+    assert!(Td3::new(Td3Config { policy_delay: 0, ..Td3Config::default() }, 3, 1, 1).is_err());
+    assert!(Ppo::new(PpoConfig { num_minibatches: 0, ..PpoConfig::default() }, 3, 1, 1).is_err());
+}
+
+#[test]
 fn paper_actor_parses_from_column_ranges() {
     let json = r#"{"kind": "split", "hidden": [256], "branches": [
         {"cols": [{"start": 0, "end": 12}, {"start": 48, "end": 66}], "widths": [128]},

@@ -70,6 +70,7 @@ pub struct Ppo {
 impl Ppo {
     /// Builds the networks; minibatch buffers are sized for `num_envs × num_steps` rollouts.
     pub fn new(cfg: PpoConfig, obs_dim: usize, act_dim: usize, num_envs: usize) -> Result<Self, RlError> {
+        cfg.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let mut actor = cfg.actor.build(obs_dim, act_dim, Activation::Identity, &mut rng)?;
         actor.scale_output_layer(0.01);

@@ -73,3 +73,18 @@ impl Default for PpoConfig {
         }
     }
 }
+
+impl PpoConfig {
+    /// Rejects out-of-range values (named in the error).
+    pub fn validate(&self) -> Result<(), crate::RlError> {
+        use crate::check_range;
+        check_range("num_steps", self.num_steps as f64, 1.0, f64::MAX)?;
+        check_range("num_minibatches", self.num_minibatches as f64, 1.0, f64::MAX)?;
+        check_range("lr", self.lr.into(), 0.0, 1.0)?;
+        check_range("gamma", self.gamma.into(), 0.0, 1.0)?;
+        check_range("gae_lambda", self.gae_lambda.into(), 0.0, 1.0)?;
+        check_range("clip_coef", self.clip_coef.into(), 0.0, 10.0)?;
+        check_range("max_grad_norm", self.max_grad_norm.into(), 0.0, f64::MAX)?;
+        check_range("obs_clip", self.obs_clip.into(), 0.0, f64::MAX)
+    }
+}

@@ -108,6 +108,7 @@ pub struct Sac {
 impl Sac {
     /// Builds the networks for `obs_dim` observations and `act_dim` actions, on `threads` threads.
     pub fn new(cfg: SacConfig, obs_dim: usize, act_dim: usize, threads: usize) -> Result<Self, RlError> {
+        cfg.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let b = cfg.replay.batch_size.max(1);
         let actor = cfg.actor.build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;

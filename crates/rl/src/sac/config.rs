@@ -49,3 +49,14 @@ impl Default for SacConfig {
         }
     }
 }
+
+impl SacConfig {
+    /// Rejects out-of-range values (named in the error).
+    pub fn validate(&self) -> Result<(), crate::RlError> {
+        self.replay.validate()?;
+        crate::check_range("lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("gamma", self.gamma.into(), 0.0, 1.0)?;
+        crate::check_range("tau", self.tau.into(), 0.0, 1.0)?;
+        crate::check_range("init_alpha", self.init_alpha.into(), 1e-8, 1e6)
+    }
+}

@@ -59,6 +59,19 @@ impl Default for Td3Config {
     }
 }
 
+impl Td3Config {
+    /// Rejects out-of-range values (named in the error).
+    pub fn validate(&self) -> Result<(), RlError> {
+        self.replay.validate()?;
+        crate::check_range("lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("gamma", self.gamma.into(), 0.0, 1.0)?;
+        crate::check_range("tau", self.tau.into(), 0.0, 1.0)?;
+        crate::check_range("policy_noise", self.policy_noise.into(), 0.0, 10.0)?;
+        crate::check_range("exploration_noise", self.exploration_noise.into(), 0.0, 10.0)?;
+        crate::check_range("policy_delay", self.policy_delay as f64, 1.0, f64::MAX)
+    }
+}
+
 /// Metrics of one TD3 update.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct Td3Losses {
@@ -98,6 +111,7 @@ pub struct Td3 {
 impl Td3 {
     /// Builds the networks for `obs_dim` observations and `act_dim` actions on `threads` threads.
     pub fn new(cfg: Td3Config, obs_dim: usize, act_dim: usize, threads: usize) -> Result<Self, RlError> {
+        cfg.validate()?;
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let b = cfg.replay.batch_size.max(1);
         let actor = cfg.actor.build(obs_dim, act_dim, Activation::Tanh, &mut rng)?;
