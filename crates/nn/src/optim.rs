@@ -4,7 +4,8 @@
 //! `m ← β₁m + (1−β₁)g`, `v ← β₂v + (1−β₂)g²`,
 //! `θ ← θ − lr/(1−β₁ᵗ) · m / (√v/√(1−β₂ᵗ) + ε)`.
 //!
-//! Polyak (soft target update, Algorithm 1 line 17): `θ' ← τθ + (1−τ)θ'`.
+//! Polyak (soft target update, Algorithm 1 line 17): `θ' ← τθ + (1−τ)θ'` (the paper prints
+//! `τθ − (1−τ)θ'`, a sign typo; Haarnoja et al. 2018 and every public SAC use `+`).
 //!
 //! Inside a multi-thread [`crate::Threads`] pool both loops are split into one chunk per thread.
 

@@ -3,7 +3,8 @@
 //! The actor outputs `μ` and a raw log-std `h` per action dimension. The log-std is squashed
 //! smoothly into `[LOG_STD_MIN, LOG_STD_MAX]` (CleanRL's `sac_continuous_action.py`):
 //! `ℓ = ℓ_min + ½(ℓ_max − ℓ_min)(tanh h + 1)`, `σ = exp ℓ`.
-//! Reparameterisation (eq. 6): `u = μ + σ·ε`, `ε ~ N(0, I)`, action `a = tanh u`.
+//! Reparameterisation (eq. 6, which prints `μ + σ` without the noise factor): `u = μ + σ·ε`,
+//! `ε ~ N(0, I)`, action `a = tanh u`.
 //! Log-probability with the change-of-variables correction (Haarnoja et al. 2018, app. C):
 //! `log π(a|s) = Σ_j [−½ε_j² − ℓ_j − ½log 2π − log(1 − tanh² u_j)]`, using the stable form
 //! `log(1 − tanh² u) = 2(log 2 − u − softplus(−2u))`.
