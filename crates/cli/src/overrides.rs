@@ -39,9 +39,8 @@ fn set_path(root: &mut Value, key: &str, value: Value) -> Result<()> {
     for (i, part) in parts.iter().enumerate() {
         let Value::Table(t) = node else { bail!("`{}` is not a table", parts[..i].join(".")) };
         if i + 1 == parts.len() {
-            if !t.contains_key(*part) {
-                bail!("unknown key `{key}`");
-            }
+            // A key absent from the table may be an unset optional field; an unknown one is
+            // rejected when the table is parsed back (`deny_unknown_fields`).
             // `1` where a float is expected means 1.0.
             let value = match (t.get(*part), value) {
                 (Some(Value::Float(_)), Value::Integer(i)) => Value::Float(i as f64),

@@ -71,6 +71,9 @@ pub struct TrainConfig {
     /// Base of the held-out evaluation seeds; training episodes use seeds derived from `seed`,
     /// which never equal these. Default 1 000 000 000.
     pub eval_seed: u64,
+    /// Start the agent (networks, optimiser state, temperature) from the checkpoint of this run
+    /// folder — e.g. an avoid task from a walk run; counters and replay start empty. Default none.
+    pub init_from: Option<std::path::PathBuf>,
     /// The environment.
     pub env: EnvConfig,
     /// SAC settings (used when algo = sac).
@@ -96,6 +99,7 @@ impl Default for TrainConfig {
             eval_every: 20_000,
             eval_episodes: 5,
             eval_seed: 1_000_000_000,
+            init_from: None,
             env: EnvConfig::default(),
             sac: SacConfig::default(),
             td3: Td3Config::default(),

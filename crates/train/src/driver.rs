@@ -98,6 +98,15 @@ pub fn train(
     stop: &AtomicBool,
 ) -> Result<RunSummary, TrainError> {
     let files = RunFiles::new(dir);
+    if let Some(from) = cfg.init_from.as_ref().filter(|_| !resume) {
+        let ckpt = RunFiles::new(from).checkpoint;
+        if !ckpt.is_file() {
+            return Err(TrainError::Config {
+                path: ckpt,
+                reason: "`init_from` names a run without a checkpoint".into(),
+            });
+        }
+    }
     std::fs::create_dir_all(dir).map_err(|e| TrainError::io(dir, e))?;
     if !resume && files.checkpoint.exists() {
         return Err(TrainError::Config {
@@ -114,6 +123,8 @@ pub fn train(
     let mut learner = Learner::new(cfg, &mut env, reset_seed)?;
     if resume {
         learner.load(&files.checkpoint, cfg.checkpoint_replay)?;
+    } else if let Some(from) = &cfg.init_from {
+        learner.load_agent(&RunFiles::new(from).checkpoint)?;
     }
     let mut log = RunLog::open(dir, resume, cfg.total_steps)?;
     log.event(json!({"event": if resume { "resume" } else { "start" }, "env_steps": learner.env_steps()}))?;

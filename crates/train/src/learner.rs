@@ -164,6 +164,17 @@ impl Learner {
         Ok(meta.into_iter().collect())
     }
 
+    /// Restore only the agent (networks, optimiser, temperature) from another run's checkpoint.
+    pub fn load_agent(&mut self, path: &Path) -> Result<(), TrainError> {
+        let agent: &mut dyn Checkpoint = match self {
+            Learner::Sac(a, _) => a.as_mut(),
+            Learner::Td3(a, _) => a.as_mut(),
+            Learner::Ppo(p, _) => p.as_mut(),
+        };
+        checkpoint::load(path, &mut [agent])?;
+        Ok(())
+    }
+
     /// Export the actor alone with `extra` metadata (action mapping, obs layout).
     pub fn export(&self, path: &Path, extra: serde_json::Value) -> Result<(), TrainError> {
         match self {

@@ -26,8 +26,8 @@ pub enum TrainError {
         /// What is wrong (names the key).
         reason: String,
     },
-    /// A file operation failed.
-    #[error("`{path}`: {source}")]
+    /// A file operation failed (the cause follows in the error chain).
+    #[error("cannot access `{path}`")]
     Io {
         /// The file.
         path: PathBuf,
