@@ -6,6 +6,7 @@
 //! * [`mlp`]: an MLP as a layout over a flat parameter slice; forward and explicit backward.
 //! * [`network`]: a network owning its parameters, plain or branched (the paper's Fig. 7 actor).
 //! * [`optim`]: fused Adam, Polyak averaging, gradient-norm clipping.
+//! * [`fastmath`]: vectorisable `exp`, `tanh`, `ln(1 + x)` for the policy head.
 //! * [`tanh_gaussian`]: the reparameterised tanh-squashed Gaussian with its log-prob.
 //!
 //! All buffers are allocated once per maximum batch size ([`Network::cache`]); forward and
@@ -15,6 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod activation;
+pub mod fastmath;
 pub mod gemm;
 pub mod mlp;
 pub mod network;

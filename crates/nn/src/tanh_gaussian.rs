@@ -7,11 +7,14 @@
 //! `ε ~ N(0, I)`, action `a = tanh u`.
 //! Log-probability with the change-of-variables correction (Haarnoja et al. 2018, app. C):
 //! `log π(a|s) = Σ_j [−½ε_j² − ℓ_j − ½log 2π − log(1 − tanh² u_j)]`, using the stable form
-//! `log(1 − tanh² u) = 2(log 2 − u − softplus(−2u))`.
+//! `log(1 − tanh² u) = 2(log 2 − |u| − log(1 + e^{−2|u|}))`, with one exponential shared by
+//! `tanh u` (see [`crate::fastmath`]).
 //!
 //! Backward, for upstream `g_a = ∂L/∂a` and `g_p = ∂L/∂log π` (ε fixed):
 //! `g_u = g_a(1 − a²) + 2a·g_p`, `∂L/∂μ = g_u`, `∂L/∂ℓ = g_u σ ε − g_p`,
 //! `∂L/∂h = ∂L/∂ℓ · ½(ℓ_max − ℓ_min)(1 − tanh² h)`.
+
+use crate::fastmath;
 
 /// Lower bound of the log-std.
 pub const LOG_STD_MIN: f32 = -5.0;
@@ -26,11 +29,12 @@ pub fn log1m_tanh_sq(u: f32) -> f32 {
 
 /// `(tanh u, log(1 − tanh² u))` from one exponential: with `e = exp(−2|u|)`,
 /// `tanh u = sign(u)(1 − e)/(1 + e)` and `log(1 − tanh² u) = 2(log 2 − |u| − log(1 + e))`.
+#[inline(always)]
 pub fn tanh_and_log1m_tanh_sq(u: f32) -> (f32, f32) {
     let au = u.abs();
-    let e = (-2.0 * au).exp();
+    let e = fastmath::exp(-2.0 * au);
     let t = ((1.0 - e) / (1.0 + e)).copysign(u);
-    (t, 2.0 * (std::f32::consts::LN_2 - au - e.ln_1p()))
+    (t, 2.0 * (std::f32::consts::LN_2 - au - fastmath::ln_1p_unit(e)))
 }
 
 /// Per-row values the backward pass reuses: `σ_j` and `∂ℓ_j/∂h_j`.
@@ -44,7 +48,7 @@ pub struct RowAux<'a> {
 
 /// The squashed log-std `ℓ(h)`.
 pub fn squash_log_std(h: f32) -> f32 {
-    LOG_STD_MIN + 0.5 * (LOG_STD_MAX - LOG_STD_MIN) * (h.tanh() + 1.0)
+    LOG_STD_MIN + 0.5 * (LOG_STD_MAX - LOG_STD_MIN) * (fastmath::tanh(h) + 1.0)
 }
 
 /// Samples `a = tanh(μ + σε)` for one row and returns `log π(a|s)`.
@@ -55,7 +59,7 @@ pub fn sample_row(head: &[f32], eps: &[f32], a: &mut [f32]) -> f32 {
     let mut logp = 0.0;
     for j in 0..d {
         let ls = squash_log_std(h[j]);
-        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + ls.exp() * eps[j]);
+        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + fastmath::exp(ls) * eps[j]);
         a[j] = t;
         logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;
     }
@@ -69,9 +73,9 @@ pub fn sample_row_aux(head: &[f32], eps: &[f32], a: &mut [f32], aux: RowAux<'_>)
     let half_range = 0.5 * (LOG_STD_MAX - LOG_STD_MIN);
     let mut logp = 0.0;
     for j in 0..d {
-        let th = h[j].tanh();
+        let th = fastmath::tanh(h[j]);
         let ls = LOG_STD_MIN + half_range * (th + 1.0);
-        let std = ls.exp();
+        let std = fastmath::exp(ls);
         let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + std * eps[j]);
         (a[j], aux.std[j], aux.dls_dh[j]) = (t, std, half_range * (1.0 - th * th));
         logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;

@@ -1,0 +1,58 @@
+//! Branch-free `exp`, `tanh` and `ln(1 + x)` in f32 that the compiler can vectorise (the
+//! tanh-Gaussian head evaluates them for every action of every row of the batch).
+//!
+//! * `exp x = 2ⁿ·e^r`, `n = round(x/ln 2)`, `r = x − n·ln 2` (Cody–Waite split of ln 2),
+//!   `e^r` by its degree-6 Taylor polynomial on `|r| ≤ ln2/2`; relative error < 3·10⁻⁷.
+//! * `tanh x = sign(x)(1 − e)/(1 + e)` with `e = exp(−2|x|)`.
+//! * `ln(1 + x)` for `x ∈ [0, 1]`: `t = x/(2 + x) ∈ [0, ⅓]`, `ln(1+x) = 2 artanh t =
+//!   2(t + t³/3 + … + t¹³/13)`; absolute error < 10⁻⁸.
+
+/// `eˣ`, clamped to the normal f32 range (x in [−87, 88]).
+#[inline(always)]
+pub fn exp(x: f32) -> f32 {
+    let x = x.clamp(-87.0, 88.0);
+    let n = (x * std::f32::consts::LOG2_E).round();
+    let r = x - n * 0.693_145_75 - n * 1.428_606_8e-6;
+    let p = 1.0
+        + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
+    p * f32::from_bits(((n as i32 + 127) as u32) << 23)
+}
+
+/// `tanh x`.
+#[inline(always)]
+pub fn tanh(x: f32) -> f32 {
+    let e = exp(-2.0 * x.abs());
+    ((1.0 - e) / (1.0 + e)).copysign(x)
+}
+
+/// `ln(1 + x)` for `x ∈ [0, 1]`.
+#[inline(always)]
+pub fn ln_1p_unit(x: f32) -> f32 {
+    let t = x / (2.0 + x);
+    let t2 = t * t;
+    let s = 1.0
+        + t2 * (1.0 / 3.0
+            + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0 + t2 * (1.0 / 9.0 + t2 * (1.0 / 11.0 + t2 / 13.0)))));
+    2.0 * t * s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn match_std_on_a_grid() {
+        let (mut e_exp, mut e_tanh, mut e_ln) = (0.0f64, 0.0f64, 0.0f64);
+        for i in -20_000..=20_000 {
+            let x = i as f32 * 1e-3 * 4.0; // [-80, 80]
+            e_exp = e_exp.max(((exp(x) as f64) / (x as f64).exp() - 1.0).abs());
+            let y = x / 8.0;
+            e_tanh = e_tanh.max((tanh(y) as f64 - (y as f64).tanh()).abs());
+            let u = (i + 20_000) as f32 / 40_000.0; // [0, 1]
+            e_ln = e_ln.max((ln_1p_unit(u) as f64 - (u as f64).ln_1p()).abs());
+        }
+        assert!(e_exp < 5e-7, "exp relative error {e_exp}");
+        assert!(e_tanh < 5e-7, "tanh absolute error {e_tanh}");
+        assert!(e_ln < 2e-7, "ln_1p absolute error {e_ln}");
+    }
+}
