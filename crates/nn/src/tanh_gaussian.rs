@@ -44,6 +44,9 @@ pub struct RowAux<'a> {
     pub std: &'a mut [f32],
     /// `∂ℓ/∂h = ½(ℓ_max − ℓ_min)(1 − tanh² h)`, length d.
     pub dls_dh: &'a mut [f32],
+    /// Scratch for the per-dimension log-prob terms, length d (keeps the main loop free of a
+    /// reduction so that it vectorises).
+    pub terms: &'a mut [f32],
 }
 
 /// The squashed log-std `ℓ(h)`.
@@ -71,16 +74,17 @@ pub fn sample_row_aux(head: &[f32], eps: &[f32], a: &mut [f32], aux: RowAux<'_>)
     let d = a.len();
     let (mu, h) = head.split_at(d);
     let half_range = 0.5 * (LOG_STD_MAX - LOG_STD_MIN);
-    let mut logp = 0.0;
+    let (std, dls, terms) = (&mut aux.std[..d], &mut aux.dls_dh[..d], &mut aux.terms[..d]);
+    let (h, eps) = (&h[..d], &eps[..d]);
     for j in 0..d {
         let th = fastmath::tanh(h[j]);
         let ls = LOG_STD_MIN + half_range * (th + 1.0);
-        let std = fastmath::exp(ls);
-        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + std * eps[j]);
-        (a[j], aux.std[j], aux.dls_dh[j]) = (t, std, half_range * (1.0 - th * th));
-        logp += -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;
+        let s = fastmath::exp(ls);
+        let (t, log1m) = tanh_and_log1m_tanh_sq(mu[j] + s * eps[j]);
+        (a[j], std[j], dls[j]) = (t, s, half_range * (1.0 - th * th));
+        terms[j] = -0.5 * eps[j] * eps[j] - ls - HALF_LOG_2PI - log1m;
     }
-    logp
+    terms.iter().sum()
 }
 
 /// Backward of [`sample_row_aux`] without transcendental functions.
@@ -105,8 +109,8 @@ pub fn backward_row_aux(
 /// Backward of [`sample_row`] (allocating; the learner uses [`backward_row_aux`]): writes `∂L/∂head` (`[∂μ ‖ ∂h]`) from `g_a` (length d) and `g_p`.
 pub fn backward_row(head: &[f32], eps: &[f32], a: &[f32], g_a: &[f32], g_p: f32, d_head: &mut [f32]) {
     let d = a.len();
-    let (mut std, mut dls_dh, mut a2) = (vec![0.0; d], vec![0.0; d], vec![0.0; d]);
-    sample_row_aux(head, eps, &mut a2, RowAux { std: &mut std, dls_dh: &mut dls_dh });
+    let (mut std, mut dls_dh, mut a2, mut terms) = (vec![0.0; d], vec![0.0; d], vec![0.0; d], vec![0.0; d]);
+    sample_row_aux(head, eps, &mut a2, RowAux { std: &mut std, dls_dh: &mut dls_dh, terms: &mut terms });
     backward_row_aux(eps, a, &std, &dls_dh, g_a, g_p, d_head);
 }
 

@@ -45,6 +45,7 @@ struct Scratch {
     da: Vec<f32>,
     std: Vec<f32>,
     dls_dh: Vec<f32>,
+    terms: Vec<f32>,
     act_noise: Vec<f32>,
 }
 
@@ -60,6 +61,7 @@ impl Scratch {
             da: z(b * a),
             std: z(b * a),
             dls_dh: z(b * a),
+            terms: z(b * a),
             act_noise: z(a),
         }
     }
@@ -71,6 +73,7 @@ impl Scratch {
             logp: &mut self.logp[..n],
             std: &mut self.std[..n * a],
             dls_dh: &mut self.dls_dh[..n * a],
+            terms: &mut self.terms[..n * a],
         }
     }
 }

@@ -17,6 +17,8 @@ pub struct HeadRows<'a> {
     pub std: &'a mut [f32],
     /// `∂ℓ/∂h` `[n, A]` (kept for the backward pass).
     pub dls_dh: &'a mut [f32],
+    /// Scratch `[n, A]`.
+    pub terms: &'a mut [f32],
 }
 
 fn parallel(n: usize) -> bool {
@@ -29,7 +31,8 @@ pub fn sample_rows(head: &[f32], rows: HeadRows<'_>, act_dim: usize) {
     if !parallel(n) {
         for i in 0..n {
             let (r, r2) = (i * act_dim..(i + 1) * act_dim, i * 2 * act_dim..(i + 1) * 2 * act_dim);
-            let aux = RowAux { std: &mut rows.std[r.clone()], dls_dh: &mut rows.dls_dh[r.clone()] };
+            let terms = &mut rows.terms[r.clone()];
+            let aux = RowAux { std: &mut rows.std[r.clone()], dls_dh: &mut rows.dls_dh[r.clone()], terms };
             rows.logp[i] = sample_row_aux(&head[r2], &rows.eps[r.clone()], &mut rows.act[r], aux);
         }
         return;
@@ -45,9 +48,10 @@ fn split(r: HeadRows<'_>, mid: usize, a: usize) -> (HeadRows<'_>, HeadRows<'_>) 
     let (l0, l1) = r.logp.split_at_mut(mid);
     let (s0, s1) = r.std.split_at_mut(mid * a);
     let (d0, d1) = r.dls_dh.split_at_mut(mid * a);
+    let (t0, t1) = r.terms.split_at_mut(mid * a);
     (
-        HeadRows { eps: e0, act: a0, logp: l0, std: s0, dls_dh: d0 },
-        HeadRows { eps: e1, act: a1, logp: l1, std: s1, dls_dh: d1 },
+        HeadRows { eps: e0, act: a0, logp: l0, std: s0, dls_dh: d0, terms: t0 },
+        HeadRows { eps: e1, act: a1, logp: l1, std: s1, dls_dh: d1, terms: t1 },
     )
 }
 
