@@ -59,24 +59,7 @@ fn sgemm(
         let c = cp.get().wrapping_offset(i0 as isize * sc.rs + j0 as isize * sc.cs);
         // SAFETY: bounds were asserted by the public callers (slice lengths cover m,k,n with
         // the given strides); blocks [i0,i1)x[j0,j1) of C are disjoint between calls.
-        unsafe {
-            matrixmultiply::sgemm(
-                i1 - i0,
-                k,
-                j1 - j0,
-                1.0,
-                a,
-                sa.rs,
-                sa.cs,
-                b,
-                sb.rs,
-                sb.cs,
-                beta,
-                c,
-                sc.rs,
-                sc.cs,
-            )
-        }
+        unsafe { block((i1 - i0, k, j1 - j0), (a, sa), (b, sb), beta, (c, sc)) }
     };
     let by_rows = m >= n;
     if parts <= 1 || !by_rows {
@@ -99,6 +82,22 @@ fn sgemm(
             epi(lo, rows);
         }
     });
+}
+
+/// One single-threaded `matrixmultiply` product on raw strided operands.
+///
+/// # Safety
+/// The pointers with their strides must cover an `m×k`, `k×n` and `m×n` block, and no other
+/// thread may write the C block meanwhile.
+unsafe fn block(
+    (m, k, n): (usize, usize, usize),
+    (a, sa): (*const f32, Strides),
+    (b, sb): (*const f32, Strides),
+    beta: f32,
+    (c, sc): (*mut f32, Strides),
+) {
+    // SAFETY: forwarded from the caller's contract.
+    unsafe { matrixmultiply::sgemm(m, k, n, 1.0, a, sa.rs, sa.cs, b, sb.rs, sb.cs, beta, c, sc.rs, sc.cs) }
 }
 
 /// Calls `f(lo, hi)` on `parts` near-equal sub-ranges of `[lo, hi)` in parallel (rayon::join).
