@@ -67,9 +67,9 @@ mod tests {
 
     #[test]
     fn unknown_key_and_bad_value_are_named() {
-        let e = apply(&TripodParams::default(), &["strid=0.1".into()]).unwrap_err();
+        let e = apply(&TripodParams::default(), &["strid=0.1".into()]).expect_err("unknown key");
         assert!(format!("{e:#}").contains("strid"), "{e:#}");
-        let e = apply(&TripodParams::default(), &["stride=fast".into()]).unwrap_err();
+        let e = apply(&TripodParams::default(), &["stride=fast".into()]).expect_err("bad value");
         assert!(format!("{e:#}").contains("stride"), "{e:#}");
     }
 }

@@ -84,7 +84,7 @@ mod tests {
     fn non_finite_action_is_an_error_naming_the_index() {
         let mut a = [0.0f32; 18];
         a[7] = f32::NAN;
-        let e = map().targets(&a).unwrap_err();
+        let e = map().targets(&a).expect_err("NaN rejected");
         assert!(matches!(e, EnvError::NonFiniteAction { index: 7, .. }), "{e}");
     }
 

@@ -37,7 +37,7 @@ impl RunLog {
     /// One update's scalars (sampled every [`LOSS_EVERY`] updates); errors surface at the next
     /// fallible call.
     pub fn losses(&mut self, update: u64, scalars: &[(String, f64)]) {
-        if update % LOSS_EVERY != 0 || self.error.is_some() {
+        if !update.is_multiple_of(LOSS_EVERY) || self.error.is_some() {
             return;
         }
         for (k, v) in scalars {
