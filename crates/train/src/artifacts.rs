@@ -75,7 +75,8 @@ pub fn read_eval_dir(dir: &Path, label: Option<String>) -> Result<EvalRun, Train
     Ok(EvalRun { label, eval, trace, terrain, obstacle })
 }
 
-/// One training run's episode-return curve, with its algorithm and seed (from `config.toml`).
+/// One training run's episode-return curve, labelled with its algorithm (and task, when not
+/// walk), and its seed (from `config.toml`).
 pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError> {
     let cfg = TrainConfig::load(&dir.join("config.toml"))?;
     let rows = hexapod_log::read_csv_scalars(&dir.join(hexapod_log::CSV_FILE_NAME))?;
@@ -84,7 +85,13 @@ pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError
         .filter(|(_, tag, _)| tag == "charts/episode_return")
         .map(|(s, _, v)| (s as f64, v))
         .collect();
-    Ok((cfg.algo.name().to_uppercase(), SeedCurve { seed: cfg.seed, points }))
+    // Fig. 8 compares algorithms on one task: runs of another task get their own band.
+    let algo = cfg.algo.name().to_uppercase();
+    let label = match cfg.env.task {
+        hexapod_env::TaskKind::Walk => algo,
+        other => format!("{algo} {}", other.name()),
+    };
+    Ok((label, SeedCurve { seed: cfg.seed, points }))
 }
 
 /// Group curves by algorithm.
