@@ -87,10 +87,15 @@ pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError
         .collect();
     // Fig. 8 compares algorithms on one task: runs of another task get their own band.
     let algo = cfg.algo.name().to_uppercase();
-    let label = match cfg.env.task {
+    let mut label = match cfg.env.task {
         hexapod_env::TaskKind::Walk => algo,
         other => format!("{algo} {}", other.name()),
     };
+    // Runs with shaping beyond the paper's reward, or extra observations, are another experiment.
+    let r = &cfg.env.reward;
+    if r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || cfg.env.obs.prev_action {
+        label.push_str(" + shaping");
+    }
     Ok((label, SeedCurve { seed: cfg.seed, points }))
 }
 
