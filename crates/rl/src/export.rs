@@ -84,6 +84,31 @@ pub fn export_policy(
     w.write_atomic(path)
 }
 
+/// Builds an actor's metadata and writes it: the one export path of every algorithm.
+#[allow(clippy::too_many_arguments)]
+pub fn export_actor(
+    path: &Path,
+    algo: &str,
+    head: PolicyHead,
+    actor: &Network,
+    act_dim: usize,
+    arch: &ActorArch,
+    norm: Option<&RunningNorm>,
+    extra: serde_json::Value,
+) -> Result<(), CheckpointError> {
+    let meta = PolicyMeta {
+        format: POLICY_FORMAT.into(),
+        algo: algo.into(),
+        head,
+        obs_dim: actor.in_dim(),
+        act_dim,
+        actor: arch.clone(),
+        obs_norm: norm.is_some(),
+        extra,
+    };
+    export_policy(path, &meta, actor, norm)
+}
+
 /// A loaded policy, ready to act.
 #[derive(Debug)]
 pub struct ExportedPolicy {

@@ -340,18 +340,18 @@ impl Ppo {
         path: &std::path::Path,
         extra: serde_json::Value,
     ) -> Result<(), CheckpointError> {
-        let meta = crate::export::PolicyMeta {
-            format: crate::export::POLICY_FORMAT.into(),
-            algo: "ppo".into(),
-            head: crate::export::PolicyHead::Gaussian,
-            obs_dim: self.actor.in_dim(),
-            act_dim: self.act_dim,
-            actor: self.cfg.actor.clone(),
-            obs_norm: self.cfg.normalize_obs,
-            extra,
-        };
         let norm = self.cfg.normalize_obs.then_some(&self.obs_norm);
-        crate::export::export_policy(path, &meta, &self.actor, norm)
+        let head = crate::export::PolicyHead::Gaussian;
+        crate::export::export_actor(
+            path,
+            "ppo",
+            head,
+            &self.actor,
+            self.act_dim,
+            &self.cfg.actor,
+            norm,
+            extra,
+        )
     }
 }
 

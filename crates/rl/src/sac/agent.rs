@@ -311,17 +311,18 @@ impl Sac {
         path: &std::path::Path,
         extra: serde_json::Value,
     ) -> Result<(), CheckpointError> {
-        let meta = crate::export::PolicyMeta {
-            format: crate::export::POLICY_FORMAT.into(),
-            algo: "sac".into(),
-            head: crate::export::PolicyHead::TanhGaussian,
-            obs_dim: self.actor.in_dim(),
-            act_dim: self.act_dim,
-            actor: self.cfg.actor.clone(),
-            obs_norm: false,
+        let norm = None;
+        let head = crate::export::PolicyHead::TanhGaussian;
+        crate::export::export_actor(
+            path,
+            "sac",
+            head,
+            &self.actor,
+            self.act_dim,
+            &self.cfg.actor,
+            norm,
             extra,
-        };
-        crate::export::export_policy(path, &meta, &self.actor, None)
+        )
     }
 }
 

@@ -259,17 +259,18 @@ impl Td3 {
         path: &std::path::Path,
         extra: serde_json::Value,
     ) -> Result<(), CheckpointError> {
-        let meta = crate::export::PolicyMeta {
-            format: crate::export::POLICY_FORMAT.into(),
-            algo: "td3".into(),
-            head: crate::export::PolicyHead::Tanh,
-            obs_dim: self.actor.in_dim(),
-            act_dim: self.act_dim,
-            actor: self.cfg.actor.clone(),
-            obs_norm: false,
+        let norm = None;
+        let head = crate::export::PolicyHead::Tanh;
+        crate::export::export_actor(
+            path,
+            "td3",
+            head,
+            &self.actor,
+            self.act_dim,
+            &self.cfg.actor,
+            norm,
             extra,
-        };
-        crate::export::export_policy(path, &meta, &self.actor, None)
+        )
     }
 }
 
