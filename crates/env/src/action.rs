@@ -1,5 +1,6 @@
 //! Action mapping, eq. 13: 18 values in [−1, 1] → joint position targets around the neutral
 //! standing pose. target_j = clip(neutral_j + clip(a_j, −1, 1)·scale_kind(j), range_j).
+//! With the gait prior the centre is the gait's target instead of the neutral pose.
 //! Non-finite actions are rejected with an error naming the index (never silently fixed: a
 //! NaN from a policy is a bug upstream).
 
@@ -35,8 +36,13 @@ impl ActionMap {
         &self.neutral
     }
 
-    /// Joint targets [rad] for action `a`.
+    /// Joint targets [rad] for action `a` around the neutral pose.
     pub fn targets(&self, a: &[f32]) -> Result<[f64; 18], EnvError> {
+        self.targets_about(&self.neutral, a)
+    }
+
+    /// Joint targets [rad] for action `a` around `centre` [rad].
+    pub fn targets_about(&self, centre: &[f64; 18], a: &[f32]) -> Result<[f64; 18], EnvError> {
         if a.len() != 18 {
             return Err(EnvError::ActionSize { got: a.len() });
         }
@@ -46,16 +52,21 @@ impl ActionMap {
             if !x.is_finite() {
                 return Err(EnvError::NonFiniteAction { index: j, value: a[j] });
             }
-            q[j] = (self.neutral[j] + x.clamp(-1.0, 1.0) * self.scale[j]).clamp(self.lo[j], self.hi[j]);
+            q[j] = (centre[j] + x.clamp(-1.0, 1.0) * self.scale[j]).clamp(self.lo[j], self.hi[j]);
         }
         Ok(q)
     }
 
     /// The action that commands `q` (inverse mapping, unclipped), for scripted controllers.
     pub fn action_for(&self, q: &[f64; 18]) -> [f32; 18] {
+        self.action_about(&self.neutral, q)
+    }
+
+    /// The action that commands `q` around `centre` (inverse of [`Self::targets_about`]).
+    pub fn action_about(&self, centre: &[f64; 18], q: &[f64; 18]) -> [f32; 18] {
         let mut a = [0.0f32; 18];
         for j in 0..18 {
-            a[j] = ((q[j] - self.neutral[j]) / self.scale[j]) as f32;
+            a[j] = ((q[j] - centre[j]) / self.scale[j]) as f32;
         }
         a
     }

@@ -4,6 +4,7 @@
 use hexapod_terrain::TerrainSpec;
 use serde::{Deserialize, Serialize};
 
+use crate::gait_prior::GaitPriorConfig;
 use crate::reward::RewardWeights;
 use crate::task::TaskKind;
 
@@ -136,6 +137,8 @@ pub struct EnvConfig {
     pub action: ActionConfig,
     /// Termination.
     pub termination: TerminationConfig,
+    /// Optional tripod-gait prior for the action (ours, off by default; `gait_prior.rs`).
+    pub gait_prior: GaitPriorConfig,
 }
 
 impl Default for EnvConfig {
@@ -154,6 +157,7 @@ impl Default for EnvConfig {
             obs: ObsConfig::default(),
             action: ActionConfig::default(),
             termination: TerminationConfig::default(),
+            gait_prior: GaitPriorConfig::default(),
         }
     }
 }

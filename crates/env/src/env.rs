@@ -14,6 +14,7 @@ use serde::Serialize;
 
 use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
+use crate::gait_prior::GaitPrior;
 use crate::obs::{write_obs, ObsLayout, Proprio};
 use crate::reward::{compute, RewardInputs, RewardTerms};
 use crate::task::HFIELD_RANGE;
@@ -89,6 +90,7 @@ pub struct HexapodEnv {
     cfg: EnvConfig,
     layout: ObsLayout,
     amap: ActionMap,
+    prior: Option<GaitPrior>,
     sim: Sim,
     terrain_spec: TerrainSpec,
     terrain: Terrain,
@@ -110,9 +112,11 @@ impl HexapodEnv {
         let sim = build(&spec, &hfield_ground(&hf), &PhysicsOptions::default())?;
         let neutral = neutral_pose(&spec).map_err(hexapod_sim::SimError::from)?;
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
+        let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
         Ok(Self {
-            layout: ObsLayout::new(&cfg.obs),
+            layout: ObsLayout::new(&cfg.obs, prior.is_some()),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
+            prior,
             w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
             max_steps: (cfg.episode_seconds * cfg.control_hz).round() as usize,
             spec,
@@ -180,12 +184,16 @@ impl HexapodEnv {
         };
         let [x, y] = self.cfg.spawn_xy;
         spawn(&mut self.sim, &self.spec, &self.terrain.heightmap, x, y, yaw)?;
-        let neutral = *self.amap.neutral();
+        // Settle in the pose the first action is centred on (the gait's start with a prior).
+        let pose = match &self.prior {
+            Some(p) => p.centre(0.0)?,
+            None => *self.amap.neutral(),
+        };
         for _ in 0..self.cfg.settle_steps {
-            self.sim.step_control(&neutral, &neutral, self.substeps);
+            self.sim.step_control(&pose, &pose, self.substeps);
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
-        self.episode = Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: neutral, rng });
+        self.episode = Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, rng });
         self.observe(obs);
         Ok(())
     }
@@ -206,7 +214,8 @@ impl HexapodEnv {
 
     /// Apply `action` for one control period; write the next observation into `obs`.
     pub fn step_into(&mut self, action: &[f32], obs: &mut [f32]) -> Result<StepResult, EnvError> {
-        let targets = self.amap.targets(action)?;
+        let centre = self.action_centre()?;
+        let targets = self.amap.targets_about(&centre, action)?;
         let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
         let prev_targets = ep.prev_targets;
         self.sim.step_control(&prev_targets, &targets, self.substeps);
@@ -219,6 +228,21 @@ impl HexapodEnv {
         let truncated = !terminated && ep.step >= self.max_steps;
         self.observe(obs);
         Ok(StepResult { reward, terminated, truncated, info })
+    }
+
+    /// Joint targets [rad] the next action is centred on: the neutral pose, or with the gait
+    /// prior the gait's targets at the end of the next control period.
+    pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
+        let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        match &self.prior {
+            Some(p) => p.centre((ep.step + 1) as f64 * self.dt()),
+            None => Ok(*self.amap.neutral()),
+        }
+    }
+
+    /// The next action that commands joint targets `q` (for scripted controllers).
+    pub fn action_for_targets(&self, q: &[f64; 18]) -> Result<[f32; 18], EnvError> {
+        Ok(self.amap.action_about(&self.action_centre()?, q))
     }
 
     fn measure(&self, action: &[f32]) -> (StepInfo, f64) {
@@ -292,7 +316,11 @@ impl HexapodEnv {
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
-        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, out);
+        let phase = self
+            .prior
+            .as_ref()
+            .map(|g| g.phase((ep.step + 1) as f64 * self.substeps as f64 * sim.timestep()));
+        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, phase, out);
         // A diverged state must not poison the learner: non-finite readings become 0 (the
         // episode is terminated, so the value is never bootstrapped from).
         out.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);

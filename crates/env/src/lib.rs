@@ -10,6 +10,7 @@ pub mod action;
 pub mod bench;
 pub mod config;
 mod env;
+pub mod gait_prior;
 pub mod obs;
 pub mod reward;
 pub mod task;
@@ -63,6 +64,9 @@ pub enum EnvError {
     /// The simulation could not be built.
     #[error("simulation: {0}")]
     Sim(#[from] hexapod_sim::SimError),
+    /// A bad gait prior (parameter out of range, unreachable target).
+    #[error("{0}")]
+    Gait(String),
     /// `step` before `reset`.
     #[error("step called before reset")]
     NotReset,

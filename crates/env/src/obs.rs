@@ -9,6 +9,7 @@
 //! | `joint_vel` | 18 | joint angular velocities | rad/s × `joint_vel_scale` |
 //! | `prev_action` | 18 | previous action (optional) | [−1, 1] |
 //! | `command` | 1 | target speed v_tar (optional) | m/s |
+//! | `gait_phase` | 2 | (sin 2πφ, cos 2πφ) of the gait prior's phase (only with the prior) | – |
 //!
 //! With `paper_position` a `position` slice (3, world x/y/z in metres) comes first, as in the
 //! paper's public code. Without it nothing in the observation depends on where the robot is.
@@ -40,8 +41,8 @@ pub struct ObsLayout {
 }
 
 impl ObsLayout {
-    /// Layout for `cfg`.
-    pub fn new(cfg: &ObsConfig) -> Self {
+    /// Layout for `cfg`; `gait_phase` adds the gait prior's phase.
+    pub fn new(cfg: &ObsConfig, gait_phase: bool) -> Self {
         let mut parts: Vec<(&'static str, usize, &'static str)> = Vec::new();
         if cfg.paper_position {
             parts.push(("position", 3, "torso"));
@@ -53,6 +54,9 @@ impl ObsLayout {
         }
         if cfg.command {
             parts.push(("command", 1, "torso"));
+        }
+        if gait_phase {
+            parts.push(("gait_phase", 2, "legs"));
         }
         let mut slices = Vec::new();
         let mut at = 0;
@@ -98,6 +102,7 @@ pub fn write_obs(
     p: &Proprio,
     prev_action: &[f32],
     v_target: f64,
+    gait_phase: Option<[f64; 2]>,
     out: &mut [f32],
 ) {
     let mut at = 0;
@@ -121,6 +126,9 @@ pub fn write_obs(
     if cfg.command {
         put(&mut std::iter::once(v_target));
     }
+    if let Some(ph) = gait_phase {
+        put(&mut ph.iter().copied());
+    }
     debug_assert_eq!(at, layout.dim);
 }
 
@@ -130,7 +138,7 @@ mod tests {
 
     #[test]
     fn default_layout_is_46_wide_without_position() {
-        let l = ObsLayout::new(&ObsConfig::default());
+        let l = ObsLayout::new(&ObsConfig::default(), false);
         assert_eq!(l.dim, 46);
         assert!(l.get("position").is_none());
         assert_eq!(l.group("torso"), vec![0..4, 4..7, 7..10]);
@@ -140,8 +148,9 @@ mod tests {
     #[test]
     fn optional_slices_extend_the_layout() {
         let cfg = ObsConfig { prev_action: true, command: true, paper_position: true, ..Default::default() };
-        let l = ObsLayout::new(&cfg);
-        assert_eq!(l.dim, 3 + 46 + 18 + 1);
+        let l = ObsLayout::new(&cfg, true);
+        assert_eq!(l.dim, 3 + 46 + 18 + 1 + 2);
         assert_eq!(l.get("position").map(|s| s.range.clone()), Some(0..3));
+        assert_eq!(l.get("gait_phase").map(|s| s.group), Some("legs"));
     }
 }

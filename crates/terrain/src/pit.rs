@@ -26,7 +26,15 @@ pub struct PitShape {
     pub rim_radius_m: SeedRange,
     /// Wall slope [deg]; default [55, 70]. Bounds [5, 85]; the wall must fit inside the rim.
     pub wall_slope_deg: SeedRange,
-    /// World x of the centre [m]; default [0.9, 1.5]: ahead of the spawn.
+    /// Width of the approach ring outside the rim where the ground slopes down towards it [m]; default 0.25.
+    /// Range [0, 1]. A valley, not a cliff: a blind robot can only notice the pit through its body (Sect. 3 of
+    /// the paper: "its stance angle ... falls sharply"), and with a bare cliff the first cue is a foot already
+    /// over the rim. 0 gives the cliff.
+    pub approach_width_m: f64,
+    /// Slope of the approach ring [deg]; default 15 (the steepest slope of the walk terrain's perlin, so
+    /// walkable, but sustained). Range [0, 45].
+    pub approach_slope_deg: f64,
+    /// World x of the centre [m]; default [1.1, 1.6]: ahead of the spawn, the approach ring clear of it.
     pub centre_x_m: SeedRange,
     /// World y of the centre [m]; default [−0.3, 0.3]: across or beside the walking line.
     pub centre_y_m: SeedRange,
@@ -42,7 +50,9 @@ impl Default for PitShape {
             depth_m: SeedRange::new(0.15, 0.25),
             rim_radius_m: SeedRange::new(0.30, 0.45),
             wall_slope_deg: SeedRange::new(55.0, 70.0),
-            centre_x_m: SeedRange::new(0.9, 1.5),
+            approach_width_m: 0.25,
+            approach_slope_deg: 15.0,
+            centre_x_m: SeedRange::new(1.1, 1.6),
             centre_y_m: SeedRange::new(-0.3, 0.3),
             base_blend_m: 0.15,
             spawn_clear_m: 0.35,
@@ -81,6 +91,8 @@ impl PitParams {
         p.depth_m.validate("pit.depth_m", 0.01, 1.0)?;
         p.rim_radius_m.validate("pit.rim_radius_m", 0.05, 2.0)?;
         p.wall_slope_deg.validate("pit.wall_slope_deg", 5.0, 85.0)?;
+        check_range("pit.approach_width_m", p.approach_width_m, 0.0, 1.0)?;
+        check_range("pit.approach_slope_deg", p.approach_slope_deg, 0.0, 45.0)?;
         check_range("pit.base_blend_m", p.base_blend_m, 0.0, 1.0)?;
         check_range("pit.spawn_clear_m", p.spawn_clear_m, 0.0, 2.0)?;
         let wall_width = p.depth_m.max / p.wall_slope_deg.min.to_radians().tan();
@@ -96,7 +108,7 @@ impl PitParams {
             prefix: "pit",
             centre_x: p.centre_x_m,
             centre_y: p.centre_y_m,
-            max_radius: p.rim_radius_m.max,
+            max_radius: p.rim_radius_m.max + p.approach_width_m,
             blend: p.base_blend_m,
             spawn_clear: p.spawn_clear_m,
         }
@@ -117,6 +129,10 @@ pub struct Pit {
     pub rim_radius_m: f64,
     /// Radius of the flat bottom [m].
     pub bottom_radius_m: f64,
+    /// Width of the sloped approach ring outside the rim [m].
+    pub approach_width_m: f64,
+    /// Slope of the approach ring [deg].
+    pub approach_slope_deg: f64,
 }
 
 impl Pit {
@@ -127,7 +143,26 @@ impl Pit {
         let rim_radius_m = shape.rim_radius_m.sample(rng);
         let wall_slope_deg = shape.wall_slope_deg.sample(rng);
         let bottom_radius_m = (rim_radius_m - depth_m / wall_slope_deg.to_radians().tan()).max(0.0);
-        Self { centre_m, depth_m, wall_slope_deg, rim_radius_m, bottom_radius_m }
+        let (approach_width_m, approach_slope_deg) = (shape.approach_width_m, shape.approach_slope_deg);
+        Self {
+            centre_m,
+            depth_m,
+            wall_slope_deg,
+            rim_radius_m,
+            bottom_radius_m,
+            approach_width_m,
+            approach_slope_deg,
+        }
+    }
+
+    /// How far the rim lies below the surrounding ground [m]: the approach ring's drop.
+    pub fn rim_drop_m(&self) -> f64 {
+        self.approach_width_m * self.approach_slope_deg.to_radians().tan()
+    }
+
+    /// Radius of the whole depression, approach ring included [m].
+    pub fn outer_radius_m(&self) -> f64 {
+        self.rim_radius_m + self.approach_width_m
     }
 
     /// Distance from `(x, y)` to the centre [m].
@@ -135,13 +170,17 @@ impl Pit {
         (x - self.centre_m[0]).hypot(y - self.centre_m[1])
     }
 
-    /// The pit's own height at `(x, y)` [m]: negative inside the rim, 0 outside.
+    /// The pit's own height at `(x, y)` [m]: 0 outside the approach ring, sloping down across it to
+    /// −`rim_drop_m` at the rim, then the steep wall down to `depth_m` below the rim.
     pub fn profile(&self, x: f64, y: f64) -> f64 {
         let d = self.distance(x, y);
+        let drop = self.rim_drop_m();
         if d <= self.bottom_radius_m {
-            -self.depth_m
+            -drop - self.depth_m
         } else if d < self.rim_radius_m {
-            -((self.rim_radius_m - d) * self.wall_slope_deg.to_radians().tan()).min(self.depth_m)
+            -drop - ((self.rim_radius_m - d) * self.wall_slope_deg.to_radians().tan()).min(self.depth_m)
+        } else if d < self.outer_radius_m() {
+            -(self.outer_radius_m() - d) * self.approach_slope_deg.to_radians().tan()
         } else {
             0.0
         }
@@ -177,7 +216,7 @@ pub fn generate_pit(params: &PitParams, seed: u64) -> Result<(Heightmap, Pit)> {
         &params.base,
         seed,
         pit.centre_m,
-        pit.rim_radius_m,
+        pit.outer_radius_m(),
         params.pit.base_blend_m,
         |x, y| pit.profile(x, y),
     )?;

@@ -180,11 +180,12 @@ impl Terrain {
         self.hill().is_some_and(|h| h.on_hill(x, y, z_threshold))
     }
 
-    /// Whether `(x, y)` is on the obstacle's footprint (hill base or pit rim disc).
+    /// Whether `(x, y)` is on the obstacle's footprint (hill base, or the pit with its approach ring: the
+    /// designed slopes, not the base ground).
     pub fn in_obstacle(&self, x: f64, y: f64) -> bool {
         match &self.obstacle {
             Some(Obstacle::Hill(h)) => h.contains(x, y),
-            Some(Obstacle::Pit(p)) => p.contains(x, y),
+            Some(Obstacle::Pit(p)) => p.distance(x, y) < p.outer_radius_m(),
             None => false,
         }
     }

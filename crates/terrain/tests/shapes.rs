@@ -82,7 +82,10 @@ fn obstacles_are_drawn_inside_their_ranges() {
         let t = TerrainSpec::Pit(pit.clone()).generate(seed).expect("pit");
         let p = t.pit().expect("has a pit");
         assert!(in_range(p.depth_m, pit.pit.depth_m) && in_range(p.rim_radius_m, pit.pit.rim_radius_m));
-        assert!(p.centre_m[0].hypot(p.centre_m[1]) - p.rim_radius_m >= 0.35);
+        assert!(
+            p.centre_m[0].hypot(p.centre_m[1]) - p.outer_radius_m() >= 0.35,
+            "approach ring clear of spawn"
+        );
     }
     let spread =
         |v: &[f64]| v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
@@ -171,6 +174,7 @@ fn pit_measures_as_its_parameters() {
     p.pit.depth_m = SeedRange::fixed(0.2);
     p.pit.rim_radius_m = SeedRange::fixed(0.4);
     p.pit.wall_slope_deg = SeedRange::fixed(60.0);
+    p.pit.approach_width_m = 0.0;
     p.pit.centre_x_m = SeedRange::fixed(1.17);
     p.pit.centre_y_m = SeedRange::fixed(-0.13);
     let t = TerrainSpec::Pit(p).generate(9).expect("generates");
@@ -205,6 +209,34 @@ fn pit_measures_as_its_parameters() {
     for v in pit.rim_polygon(32) {
         assert!(((v[0] - pit.centre_m[0]).hypot(v[1] - pit.centre_m[1]) - 0.4).abs() < 1e-12);
     }
+}
+
+#[test]
+fn pit_approach_ring_slopes_down_to_the_rim() {
+    let base = NoiseParams { amplitude_m: 0.0, ..NoiseParams::default() };
+    let mut p = PitParams { base, ..PitParams::default() };
+    p.pit.depth_m = SeedRange::fixed(0.2);
+    p.pit.rim_radius_m = SeedRange::fixed(0.4);
+    p.pit.wall_slope_deg = SeedRange::fixed(60.0);
+    p.pit.centre_x_m = SeedRange::fixed(1.3);
+    p.pit.centre_y_m = SeedRange::fixed(0.1);
+    let t = TerrainSpec::Pit(p.clone()).generate(4).expect("generates");
+    let (m, pit) = (&t.heightmap, t.pit().expect("pit"));
+    let (w, s) = (p.pit.approach_width_m, p.pit.approach_slope_deg);
+    assert!(w > 0.0 && s > 0.0, "the default pit is a valley");
+    let drop = w * s.to_radians().tan();
+    assert!((pit.rim_drop_m() - drop).abs() < 1e-12);
+    let cell = m.resolution();
+    for k in 0..8 {
+        let a = std::f64::consts::TAU * k as f64 / 8.0;
+        let slope = ray_slope_deg(m, pit.centre_m, a, 0.4 + cell, 0.4 + w - cell);
+        assert!((slope - s).abs() < 0.5, "ray {k}: approach slope {slope}");
+    }
+    let low = m.heights().iter().cloned().fold(f64::MAX, f64::min);
+    assert!((low + drop + 0.2).abs() < 1e-9, "bottom {low}");
+    let at = |d: f64| m.height_at(pit.centre_m[0] + d, pit.centre_m[1]);
+    assert!(at(0.4 + w + 2.0 * cell).abs() < 1e-9, "level beyond the ring");
+    assert!(!t.inside_pit(pit.centre_m[0] + 0.41, pit.centre_m[1]), "the ring is outside the pit");
 }
 
 #[test]

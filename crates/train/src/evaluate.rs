@@ -57,7 +57,7 @@ impl Controller for TripodController {
 
     fn act(&mut self, env: &HexapodEnv, _obs: &[f32], t: f64, out: &mut [f32]) -> Result<(), TrainError> {
         let q = self.gait.targets(t + env.dt()).map_err(|e| TrainError::Controller(e.to_string()))?;
-        out.copy_from_slice(&env.action_map().action_for(&q));
+        out.copy_from_slice(&env.action_for_targets(&q)?);
         Ok(())
     }
 }

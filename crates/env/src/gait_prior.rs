@@ -1,0 +1,102 @@
+//! Optional gait prior — our addition, not the paper's: the policy's action becomes a residual
+//! around the scripted tripod gait instead of around the neutral pose (eq. 13 with a moving
+//! centre), and the observation carries the gait's phase.
+//!
+//! Why: with eq. 13 around a fixed pose, SAC finds a gait that reaches the speed but rocks
+//! twice as much as the paper's (roll std 0.07 rad against 0.033, `docs/experiments.md`),
+//! while the open-loop tripod gait already walks with 0.025 rad. A trajectory generator plus a
+//! learned residual (the "policies modulating trajectory generators" idea) starts from a
+//! smooth gait and leaves the policy to correct speed, heading and obstacles. Off by default.
+
+use hexapod_sim::gait::{TripodGait, TripodParams};
+use hexapod_sim::robot::RobotSpec;
+use serde::{Deserialize, Serialize};
+
+use crate::EnvError;
+
+/// Gait-prior options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GaitPriorConfig {
+    /// Centre the action on the tripod gait's joint targets. Default false (the paper).
+    pub enabled: bool,
+    /// The gait. Default the `fast` preset (stride 0.12 m, period 0.5 s, step 0.025 m,
+    /// body 0.09 m, ramp 0.5 s; nominal 0.48 m/s, 0.44 m/s measured on perlin).
+    pub gait: TripodParams,
+}
+
+impl Default for GaitPriorConfig {
+    fn default() -> Self {
+        Self { enabled: false, gait: TripodParams::fast() }
+    }
+}
+
+/// The runtime prior: time → action centre and phase.
+#[derive(Debug, Clone)]
+pub struct GaitPrior {
+    gait: TripodGait,
+}
+
+impl GaitPrior {
+    /// The prior of `cfg`, or `None` when disabled. Checks the gait's parameters and that
+    /// every target of one cycle is reachable, so a bad gait fails at construction.
+    pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, EnvError> {
+        if !cfg.enabled {
+            return Ok(None);
+        }
+        cfg.gait.validate().map_err(|e| EnvError::Gait(format!("gait_prior.gait: {e}")))?;
+        let prior = Self { gait: TripodGait::new(spec.clone(), cfg.gait.clone()) };
+        let t_end = cfg.gait.ramp_time + cfg.gait.period;
+        for k in 0..=100 {
+            prior.centre(t_end * k as f64 / 100.0)?;
+        }
+        Ok(Some(prior))
+    }
+
+    /// Joint targets of the gait at time `t` [s] since the episode started.
+    pub fn centre(&self, t: f64) -> Result<[f64; 18], EnvError> {
+        self.gait
+            .targets(t)
+            .map_err(|e| EnvError::Gait(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
+    }
+
+    /// Gait phase at `t` as (sin 2πφ, cos 2πφ), φ = t / period mod 1.
+    pub fn phase(&self, t: f64) -> [f64; 2] {
+        let phi = (t / self.gait.params().period).rem_euclid(1.0);
+        let (s, c) = (std::f64::consts::TAU * phi).sin_cos();
+        [s, c]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn disabled_prior_is_none_and_enabled_one_follows_the_gait() {
+        let spec = RobotSpec::jethexa();
+        assert!(GaitPrior::new(&spec, &GaitPriorConfig::default()).expect("ok").is_none());
+        let cfg = GaitPriorConfig { enabled: true, ..Default::default() };
+        let prior = GaitPrior::new(&spec, &cfg).expect("ok").expect("enabled");
+        let gait = TripodGait::new(spec, TripodParams::fast());
+        assert_eq!(prior.centre(0.73).expect("ok"), gait.targets(0.73).expect("ok"));
+    }
+
+    #[test]
+    fn phase_is_periodic_unit_circle() {
+        let cfg = GaitPriorConfig { enabled: true, ..Default::default() };
+        let prior = GaitPrior::new(&RobotSpec::jethexa(), &cfg).expect("ok").expect("enabled");
+        let [s, c] = prior.phase(0.125);
+        assert!((s - 1.0).abs() < 1e-12 && c.abs() < 1e-12, "quarter period of 0.5 s");
+        let (a, b) = (prior.phase(0.3), prior.phase(0.8));
+        assert!((a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unreachable_gait_is_an_error_naming_the_section() {
+        let mut cfg = GaitPriorConfig { enabled: true, ..Default::default() };
+        cfg.gait.period = 0.0;
+        let e = GaitPrior::new(&RobotSpec::jethexa(), &cfg).expect_err("bad period");
+        assert!(e.to_string().contains("gait_prior.gait"), "{e}");
+    }
+}

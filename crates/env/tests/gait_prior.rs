@@ -1,0 +1,58 @@
+//! The gait prior (our addition): a zero residual walks the tripod gait, the phase is observed,
+//! and a scripted controller's targets map to the same joint commands with or without it.
+
+use hexapod_env::config::ActionConfig;
+use hexapod_env::gait_prior::GaitPriorConfig;
+use hexapod_env::{EnvConfig, HexapodEnv};
+use hexapod_sim::gait::{TripodGait, TripodParams};
+use hexapod_sim::robot::RobotSpec;
+
+fn prior_cfg() -> EnvConfig {
+    EnvConfig {
+        gait_prior: GaitPriorConfig { enabled: true, ..Default::default() },
+        action: ActionConfig { coxa_scale: 0.3, femur_scale: 0.3, tibia_scale: 0.3 },
+        ..Default::default()
+    }
+}
+
+#[test]
+fn zero_residual_walks_forward_and_the_phase_is_observed() {
+    let mut env = HexapodEnv::new(prior_cfg()).expect("env");
+    assert_eq!(env.obs_dim(), 48);
+    let phase = env.layout().get("gait_phase").expect("phase slice").range.clone();
+    let obs = env.reset(5).expect("reset");
+    let r = (obs[phase.start] as f64).hypot(obs[phase.start + 1] as f64);
+    assert!((r - 1.0).abs() < 1e-5, "phase on the unit circle, |φ| = {r}");
+    let (mut x_end, steps) = (0.0, 150);
+    for _ in 0..steps {
+        let s = env.step(&[0.0; 18]).expect("step");
+        assert!(!s.terminated, "the tripod prior fell at t = {}", s.info.t);
+        x_end = s.info.pos[0];
+    }
+    let speed = x_end / (steps as f64 * env.dt());
+    assert!(speed > 0.3, "zero residual should walk the fast tripod gait, got {speed:.3} m/s");
+}
+
+#[test]
+fn without_residual_the_robot_stands_still_without_the_prior() {
+    let mut env = HexapodEnv::new(EnvConfig::default()).expect("env");
+    env.reset(5).expect("reset");
+    let mut x = 0.0;
+    for _ in 0..150 {
+        x = env.step(&[0.0; 18]).expect("step").info.pos[0];
+    }
+    assert!(x.abs() < 0.05, "neutral pose drifted {x:.3} m");
+}
+
+#[test]
+fn scripted_targets_invert_through_the_moving_centre() {
+    let gait = TripodGait::new(RobotSpec::jethexa(), TripodParams::fast());
+    let mut env = HexapodEnv::new(prior_cfg()).expect("env");
+    env.reset(2).expect("reset");
+    for k in 0..20 {
+        let q = gait.targets((k + 1) as f64 * env.dt()).expect("reachable");
+        let a = env.action_for_targets(&q).expect("in episode");
+        assert!(a.iter().all(|v| v.abs() < 1e-5), "step {k}: the prior already commands the gait: {a:?}");
+        env.step(&a).expect("step");
+    }
+}
