@@ -254,6 +254,7 @@ impl HexapodEnv {
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let (s, c) = ep.yaw0.sin_cos();
         let forward = c * vx + s * vy;
+        let lateral = -s * vx + c * vy;
         let v = match self.cfg.velocity {
             VelocityMode::Forward => forward,
             VelocityMode::Horizontal => vx.hypot(vy),
@@ -267,6 +268,7 @@ impl HexapodEnv {
             roll: angles[0],
             pitch: angles[1],
             vz,
+            v_lat: lateral,
             action,
             prev_action: &ep.prev_action,
             torque,

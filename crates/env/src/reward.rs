@@ -8,7 +8,7 @@
 //! - obstacle, eq. 17: r_e = (4·pitch)² + (3·roll)²
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
-//! Extra shaping terms (action rate, mechanical power, vertical velocity) exist for
+//! Extra shaping terms (action rate, mechanical power, vertical and lateral velocity) exist for
 //! experiments; their weights default to zero, so the default reward is the paper's.
 
 use serde::{Deserialize, Serialize};
@@ -31,6 +31,10 @@ pub struct RewardWeights {
     pub power: f64,
     /// Weight on the torso's vertical velocity squared [s²/m²]. Default 0.
     pub vertical_velocity: f64,
+    /// Weight on the squared torso velocity across the start heading [s²/m²]. Default 0.
+    /// Eq. 15 rewards only the forward component and eq. 16 only the yaw, so nothing in the
+    /// paper's reward stops the robot from crabbing sideways (lateral drift is a walk target).
+    pub lateral_velocity: f64,
 }
 
 impl Default for RewardWeights {
@@ -42,6 +46,7 @@ impl Default for RewardWeights {
             action_rate: 0.0,
             power: 0.0,
             vertical_velocity: 0.0,
+            lateral_velocity: 0.0,
         }
     }
 }
@@ -87,6 +92,11 @@ pub fn vertical_velocity_penalty(vz: f64) -> f64 {
     vz * vz
 }
 
+/// Lateral-velocity penalty v_lat² [m²/s²], v_lat the velocity across the start heading.
+pub fn lateral_velocity_penalty(v_lat: f64) -> f64 {
+    v_lat * v_lat
+}
+
 /// The measurements the reward is computed from (one control step).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RewardInputs<'a> {
@@ -102,6 +112,8 @@ pub struct RewardInputs<'a> {
     pub pitch: f64,
     /// Torso vertical velocity [m/s].
     pub vz: f64,
+    /// Torso horizontal velocity across the start heading [m/s].
+    pub v_lat: f64,
     /// This step's normalised action.
     pub action: &'a [f32],
     /// Previous step's normalised action.
@@ -127,6 +139,8 @@ pub struct RewardTerms {
     pub power_raw: f64,
     /// v_z² [m²/s²].
     pub vertical_velocity_raw: f64,
+    /// v_lat² [m²/s²].
+    pub lateral_velocity_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -139,13 +153,18 @@ pub struct RewardTerms {
     pub power: f64,
     /// −w·v_z².
     pub vertical_velocity: f64,
+    /// −w·v_lat².
+    pub lateral_velocity: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
+    /// Number of weighted terms.
+    pub const N: usize = 7;
+
     /// Named weighted terms, for logging as `reward/<name>`.
-    pub fn named(&self) -> [(&'static str, f64); 6] {
+    pub fn named(&self) -> [(&'static str, f64); Self::N] {
         [
             ("speed", self.speed),
             ("heading", self.heading),
@@ -153,6 +172,7 @@ impl RewardTerms {
             ("action_rate", self.action_rate),
             ("power", self.power),
             ("vertical_velocity", self.vertical_velocity),
+            ("lateral_velocity", self.lateral_velocity),
         ]
     }
 }
@@ -167,6 +187,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         action_rate_raw: action_rate_penalty(x.action, x.prev_action),
         power_raw: power_penalty(x.torque, x.qvel),
         vertical_velocity_raw: vertical_velocity_penalty(x.vz),
+        lateral_velocity_raw: lateral_velocity_penalty(x.v_lat),
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -176,8 +197,9 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.action_rate = -w.action_rate * t.action_rate_raw;
     t.power = -w.power * t.power_raw;
     t.vertical_velocity = -w.vertical_velocity * t.vertical_velocity_raw;
+    t.lateral_velocity = -w.lateral_velocity * t.lateral_velocity_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
-    t.total = paper + t.action_rate + t.power + t.vertical_velocity;
+    t.total = paper + t.action_rate + t.power + t.vertical_velocity + t.lateral_velocity;
     t
 }
 
@@ -218,13 +240,20 @@ mod tests {
         assert!((action_rate_penalty(&[1.0, 0.5], &[0.0, 0.0]) - 1.25).abs() < 1e-12);
         assert!((power_penalty(&[2.0, -1.0], &[1.0, 3.0]) - 5.0).abs() < 1e-12);
         assert_eq!(vertical_velocity_penalty(-0.3), 0.09);
+        assert_eq!(lateral_velocity_penalty(0.5), 0.25);
     }
 
     #[test]
     fn total_is_the_sum_of_weighted_terms_on_random_states() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        let w = RewardWeights { action_rate: 0.3, power: 0.01, vertical_velocity: 2.0, ..Default::default() };
+        let w = RewardWeights {
+            action_rate: 0.3,
+            power: 0.01,
+            vertical_velocity: 2.0,
+            lateral_velocity: 1.5,
+            ..Default::default()
+        };
         for _ in 0..1000 {
             let a: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
             let p: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
@@ -237,6 +266,7 @@ mod tests {
                 roll: rng.gen_range(-1.0..1.0),
                 pitch: rng.gen_range(-1.0..1.0),
                 vz: rng.gen_range(-1.0..1.0),
+                v_lat: rng.gen_range(-1.0..1.0),
                 action: &a,
                 prev_action: &p,
                 torque: &tq,

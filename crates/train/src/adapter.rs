@@ -25,7 +25,7 @@ struct Running {
     len: u32,
     ret: f64,
     speed: f64,
-    terms: [f64; 6],
+    terms: [f64; hexapod_env::reward::RewardTerms::N],
 }
 
 /// Adapter over [`VecEnv`].
