@@ -93,7 +93,10 @@ pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError
     };
     // Runs with shaping beyond the paper's reward, or extra observations, are another experiment.
     let r = &cfg.env.reward;
-    if r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || cfg.env.obs.prev_action {
+    let shaped = r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || r.lateral_velocity > 0.0;
+    if cfg.env.gait_prior.enabled {
+        label.push_str(" + gait prior");
+    } else if shaped || cfg.env.obs.prev_action {
         label.push_str(" + shaping");
     }
     Ok((label, SeedCurve { seed: cfg.seed, points }))
