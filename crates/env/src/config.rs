@@ -97,11 +97,15 @@ pub struct TerminationConfig {
     pub max_tilt: f64,
     /// Fall when the torso touches the ground. Default true.
     pub torso_contact: bool,
+    /// Also end the episode (terminated) when the torso or any foot enters a pit's rim, the
+    /// evaluator's "pit entry". The reward may use ground truth the policy never observes; this
+    /// turns the late signal of a fall into one at the first foot over the rim. Default false.
+    pub pit_entry: bool,
 }
 
 impl Default for TerminationConfig {
     fn default() -> Self {
-        Self { min_height: 0.05, max_tilt: 0.8, torso_contact: true }
+        Self { min_height: 0.05, max_tilt: 0.8, torso_contact: true, pit_entry: false }
     }
 }
 

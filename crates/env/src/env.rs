@@ -43,6 +43,8 @@ pub struct StepInfo {
     pub joints: [f64; 18],
     /// The robot fell (height, tilt or torso contact).
     pub fell: bool,
+    /// The torso or a foot is inside a pit's rim (ground truth; false without a pit).
+    pub in_pit: bool,
     /// The physics diverged (MuJoCo warning or non-finite state).
     pub diverged: bool,
 }
@@ -220,7 +222,7 @@ impl HexapodEnv {
         let prev_targets = ep.prev_targets;
         self.sim.step_control(&prev_targets, &targets, self.substeps);
         let (info, reward) = self.measure(action);
-        let terminated = info.fell || info.diverged;
+        let terminated = info.fell || info.diverged || (self.cfg.termination.pit_entry && info.in_pit);
         let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
         ep.step += 1;
         ep.prev_targets = targets;
@@ -287,6 +289,8 @@ impl HexapodEnv {
             let p = sim.data().geom_xpos()[g];
             *f = [p[0], p[1]];
         }
+        let inside = |x: f64, y: f64| self.terrain.inside_pit(x, y);
+        let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let info = StepInfo {
             terms,
             t: (ep.step + 1) as f64 * self.dt(),
@@ -298,6 +302,7 @@ impl HexapodEnv {
             feet_xy,
             joints: sim.joint_angles(),
             fell,
+            in_pit,
             diverged: sim.diverged(),
         };
         (info, terms.total)

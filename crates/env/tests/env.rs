@@ -131,3 +131,33 @@ fn bad_actions_are_errors() {
     assert!(matches!(env.step(&a), Err(EnvError::NonFiniteAction { index: 3, .. })));
     assert!(matches!(env.step(&[0.0; 5]), Err(EnvError::ActionSize { got: 5 })));
 }
+
+#[test]
+fn pit_entry_terminates_only_when_asked() {
+    use hexapod_env::config::{ActionConfig, TerminationConfig};
+    use hexapod_env::gait_prior::GaitPriorConfig;
+    // The tripod prior with a zero residual walks straight ahead, into the pit.
+    let walk_in = |pit_entry: bool| {
+        let mut env = HexapodEnv::new(EnvConfig {
+            task: TaskKind::AvoidPit,
+            gait_prior: GaitPriorConfig { enabled: true, ..Default::default() },
+            action: ActionConfig { coxa_scale: 0.25, femur_scale: 0.15, tibia_scale: 0.15 },
+            termination: TerminationConfig { pit_entry, ..Default::default() },
+            ..Default::default()
+        })
+        .expect("env");
+        env.reset(3).expect("reset");
+        for k in 0..env.max_steps() {
+            let s = env.step(&[0.0; 18]).expect("step");
+            if s.info.in_pit || s.terminated {
+                return (k, s.info.in_pit, s.terminated);
+            }
+        }
+        panic!("never reached the pit");
+    };
+    let (k_on, in_pit_on, term_on) = walk_in(true);
+    assert!(in_pit_on && term_on, "entry terminates");
+    let (k_off, in_pit_off, term_off) = walk_in(false);
+    assert_eq!(k_on, k_off, "the same step reaches the rim");
+    assert!(in_pit_off && !term_off, "without the option the entry alone does not end the episode");
+}

@@ -141,6 +141,10 @@ pub fn evaluate(
     seed: u64,
     episodes: usize,
 ) -> Result<(EvalFile, Vec<Episode>), TrainError> {
+    // One protocol for every controller: a training-only early end at the rim would make an
+    // entry look like a fall and hide whether the robot would have got out again.
+    let mut cfg = cfg.clone();
+    cfg.termination.pit_entry = false;
     let mut env = HexapodEnv::new(cfg.clone())?;
     let params = MetricParams::default();
     let task = eval_task(cfg.task);
