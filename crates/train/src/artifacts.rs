@@ -99,6 +99,9 @@ pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError
     } else if shaped || cfg.env.obs.prev_action {
         label.push_str(" + shaping");
     }
+    if cfg.init_from.is_some() {
+        label.push_str(" (fine-tuned)");
+    }
     Ok((label, SeedCurve { seed: cfg.seed, points }))
 }
 
