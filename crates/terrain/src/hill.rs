@@ -27,7 +27,8 @@ pub struct HillShape {
     pub top_radius_m: SeedRange,
     /// World x of the centre [m]; default [1.0, 1.5]: ahead of the spawn, met after 1.5–3 s at 0.4 m/s.
     pub centre_x_m: SeedRange,
-    /// World y of the centre [m]; default [−0.3, 0.3]: across or beside the walking line.
+    /// World y of the centre [m]; default [−0.6, 0.6]: across or beside the walking line, wide enough that
+    /// no fixed veer clears every draw, so the robot must feel the obstacle to know which way to go.
     pub centre_y_m: SeedRange,
     /// Width of the ring outside the base over which the perlin base fades in [m]; default 0.15. Range [0, 1].
     pub base_blend_m: f64,
@@ -43,7 +44,7 @@ impl Default for HillShape {
             flank_slope_deg: SeedRange::new(35.0, 45.0),
             top_radius_m: SeedRange::new(0.10, 0.25),
             centre_x_m: SeedRange::new(1.0, 1.5),
-            centre_y_m: SeedRange::new(-0.3, 0.3),
+            centre_y_m: SeedRange::new(-0.6, 0.6),
             base_blend_m: 0.15,
             spawn_clear_m: 0.35,
         }

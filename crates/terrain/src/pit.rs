@@ -36,7 +36,8 @@ pub struct PitShape {
     pub approach_slope_deg: f64,
     /// World x of the centre [m]; default [1.1, 1.6]: ahead of the spawn, the approach ring clear of it.
     pub centre_x_m: SeedRange,
-    /// World y of the centre [m]; default [−0.3, 0.3]: across or beside the walking line.
+    /// World y of the centre [m]; default [−0.6, 0.6]: across or beside the walking line, wide enough that
+    /// no fixed veer clears every draw, so the robot must feel the obstacle to know which way to go.
     pub centre_y_m: SeedRange,
     /// Width of the ring outside the rim over which the perlin base fades in [m]; default 0.15. Range [0, 1].
     pub base_blend_m: f64,
@@ -53,7 +54,7 @@ impl Default for PitShape {
             approach_width_m: 0.25,
             approach_slope_deg: 15.0,
             centre_x_m: SeedRange::new(1.1, 1.6),
-            centre_y_m: SeedRange::new(-0.3, 0.3),
+            centre_y_m: SeedRange::new(-0.6, 0.6),
             base_blend_m: 0.15,
             spawn_clear_m: 0.35,
         }
