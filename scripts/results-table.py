@@ -2,15 +2,17 @@
 """Print the README's results table from the eval folders `hexapod demo` writes.
 
     python3 scripts/results-table.py report/evals
-Each cell is the mean over the episodes (± sample std); counts are summed."""
+Each cell is the mean over the episodes (± sample std); counts are summed. "evasion onset" is how far along
+the start heading the path first leaves the start line (the evaluator's threshold): the paper's "detected at x"."""
 import json
 import pathlib
 import sys
 
 PAPER = {  # shared/facts/jethexa.md, "The paper's published results"
-    "walk": {"speed": "≈ 0.4", "lat": "≤ 0.25", "roll": "0.033", "pitch": "0.031", "vert": "3.24"},
-    "avoid-pit": {"speed": "≈ 0.4", "lat": "—", "roll": "0.025", "pitch": "0.020", "vert": "2.67"},
-    "avoid-slope": {"speed": "≈ 0.4", "lat": "—", "roll": "0.023", "pitch": "0.020", "vert": "3.05"},
+    "walk": {"speed": "≈ 0.4", "lat": "≤ 0.25", "onset": "—", "roll": "0.033", "pitch": "0.031", "vert": "3.24"},
+    "avoid-pit": {"speed": "≈ 0.4", "lat": "—", "onset": "≈ 0.22", "roll": "0.025", "pitch": "0.020", "vert": "2.67"},
+    "avoid-slope": {"speed": "≈ 0.4", "lat": "—", "onset": "≈ 0.30", "roll": "0.023", "pitch": "0.020",
+                    "vert": "3.05"},
 }
 
 
@@ -28,9 +30,10 @@ def count(s, key):
 
 
 def main(root):
-    print("| task | controller | episodes | speed [m/s] | time to target [s] | max lateral [m] | roll std [rad] | "
+    print("| task | controller | episodes | speed [m/s] | time to target [s] | max lateral [m] | evasion onset [m] | "
+          "roll std [rad] | "
           "pitch std [rad] | vertical std [mm] | falls | pit entries | hill climbed | passed | success |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for task in ["walk", "avoid-pit", "avoid-slope"]:
         for ctrl in ["policy", "tripod"]:
             f = pathlib.Path(root) / f"{task}_{ctrl}" / "eval.json"
@@ -39,12 +42,13 @@ def main(root):
             e = json.loads(f.read_text())
             s, n = e["summary"], len(e["episodes"])
             name = "SAC (shipped)" if ctrl == "policy" else "tripod gait (fast)"
+            onset = "—" if task == "walk" else cell(s, "evasion_onset_m", 2)
             print(f"| {task} | {name} | {n} | {cell(s, 'mean_speed_mps')} | {cell(s, 'time_to_target_s', 2)} | "
-                  f"{cell(s, 'lateral_deviation_max_m')} | {cell(s, 'roll_std_rad')} | {cell(s, 'pitch_std_rad')} | "
+                  f"{cell(s, 'lateral_deviation_max_m')} | {onset} | {cell(s, 'roll_std_rad')} | {cell(s, 'pitch_std_rad')} | "
                   f"{cell(s, 'vertical_std_mm', 2)} | {count(s, 'falls')} | {count(s, 'pit_entries')} | "
                   f"{count(s, 'hill_climbed')} | {count(s, 'passed_obstacle')} | {count(s, 'success')} |")
         p = PAPER[task]
-        print(f"| {task} | **paper** | — | {p['speed']} | ≈ 0.4 | {p['lat']} | {p['roll']} | {p['pitch']} | "
+        print(f"| {task} | **paper** | — | {p['speed']} | ≈ 0.4 | {p['lat']} | {p['onset']} | {p['roll']} | {p['pitch']} | "
               f"{p['vert']} | 0 | {'0' if task == 'avoid-pit' else '—'} | {'0' if task == 'avoid-slope' else '—'} | — | — |")
 
 
