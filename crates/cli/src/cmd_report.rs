@@ -21,7 +21,7 @@ pub fn collect(inputs: &[PathBuf]) -> Result<ReportInputs> {
             matched = true;
         }
         if dir.join("scalars.csv").is_file() && dir.join("config.toml").is_file() {
-            curves.push(read_training_curve(&dir)?);
+            curves.extend(read_training_curve(&dir)?);
             matched = true;
         }
         if !matched && depth < 2 {

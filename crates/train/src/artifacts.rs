@@ -75,34 +75,31 @@ pub fn read_eval_dir(dir: &Path, label: Option<String>) -> Result<EvalRun, Train
     Ok(EvalRun { label, eval, trace, terrain, obstacle })
 }
 
-/// One training run's episode-return curve, labelled with its algorithm (and task, when not
-/// walk), and its seed (from `config.toml`).
-pub fn read_training_curve(dir: &Path) -> Result<(String, SeedCurve), TrainError> {
+/// One training run's episode-return curve for Fig. 8, labelled with its algorithm (plus
+/// "+ gait prior" or "+ shaping" when it is not the paper's setup) and its seed (from
+/// `config.toml`). `None` for runs Fig. 8 does not compare: other tasks, and runs started from
+/// another run's agent (`init_from`), whose curves do not start from scratch.
+pub fn read_training_curve(dir: &Path) -> Result<Option<(String, SeedCurve)>, TrainError> {
     let cfg = TrainConfig::load(&dir.join("config.toml"))?;
+    if cfg.env.task != hexapod_env::TaskKind::Walk || cfg.init_from.is_some() {
+        return Ok(None);
+    }
     let rows = hexapod_log::read_csv_scalars(&dir.join(hexapod_log::CSV_FILE_NAME))?;
     let points = rows
         .into_iter()
         .filter(|(_, tag, _)| tag == "charts/episode_return")
         .map(|(s, _, v)| (s as f64, v))
         .collect();
-    // Fig. 8 compares algorithms on one task: runs of another task get their own band.
-    let algo = cfg.algo.name().to_uppercase();
-    let mut label = match cfg.env.task {
-        hexapod_env::TaskKind::Walk => algo,
-        other => format!("{algo} {}", other.name()),
-    };
-    // Runs with shaping beyond the paper's reward, or extra observations, are another experiment.
+    let mut label = cfg.algo.name().to_uppercase();
     let r = &cfg.env.reward;
-    let shaped = r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || r.lateral_velocity > 0.0;
+    let shaped =
+        r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || r.lateral_velocity > 0.0;
     if cfg.env.gait_prior.enabled {
         label.push_str(" + gait prior");
     } else if shaped || cfg.env.obs.prev_action {
         label.push_str(" + shaping");
     }
-    if cfg.init_from.is_some() {
-        label.push_str(" (fine-tuned)");
-    }
-    Ok((label, SeedCurve { seed: cfg.seed, points }))
+    Ok(Some((label, SeedCurve { seed: cfg.seed, points })))
 }
 
 /// Group curves by algorithm.
