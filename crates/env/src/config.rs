@@ -128,6 +128,10 @@ pub struct EnvConfig {
     pub episode_seconds: f64,
     /// Neutral-pose settling before the first observation [control steps]. Default 10.
     pub settle_steps: usize,
+    /// Probability that an episode of an avoid task has its obstacle [-]; otherwise the episode
+    /// runs on the walk task's perlin ground. Default 1. Below 1 a detour the body did not ask
+    /// for costs reward, so a fixed manoeuvre no longer pays (training only: evaluation uses 1).
+    pub obstacle_prob: f64,
     /// Random spawn yaw, uniform in ±this [rad]. Default 0 (heading +x, towards the obstacle).
     pub spawn_yaw: f64,
     /// Spawn position (x, y) [m]. Default (0, 0), where the terrain generators keep the
@@ -155,6 +159,7 @@ impl Default for EnvConfig {
             control_hz: 50.0,
             episode_seconds: 10.0,
             settle_steps: 10,
+            obstacle_prob: 1.0,
             spawn_yaw: 0.0,
             spawn_xy: [0.0, 0.0],
             reward: RewardWeights::default(),
@@ -175,6 +180,7 @@ impl EnvConfig {
             ("control_hz", self.control_hz, 1.0, 500.0),
             ("episode_seconds", self.episode_seconds, 0.02, 3600.0),
             ("spawn_yaw", self.spawn_yaw, 0.0, std::f64::consts::PI),
+            ("obstacle_prob", self.obstacle_prob, 0.0, 1.0),
             ("obs.ang_vel_scale", self.obs.ang_vel_scale, 0.0, 100.0),
             ("obs.joint_vel_scale", self.obs.joint_vel_scale, 0.0, 100.0),
             ("obs.noise.orientation", n.orientation, 0.0, 1.0),

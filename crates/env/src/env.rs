@@ -17,7 +17,7 @@ use crate::config::{EnvConfig, VelocityMode};
 use crate::gait_prior::GaitPrior;
 use crate::obs::{write_obs, ObsLayout, Proprio};
 use crate::reward::{compute, RewardInputs, RewardTerms};
-use crate::task::HFIELD_RANGE;
+use crate::task::{TaskKind, HFIELD_RANGE};
 use crate::EnvError;
 
 /// What one step measured (for logging and evaluation; never observed by the policy).
@@ -175,7 +175,14 @@ impl HexapodEnv {
     /// settle in the neutral pose, and write the first observation into `obs`.
     pub fn reset_into(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        self.terrain = self.terrain_spec.generate(rng.next_u64())?;
+        let terrain_seed = rng.next_u64();
+        // Drawn only below 1, so configs without the option keep their episode streams.
+        let bare = self.cfg.obstacle_prob < 1.0 && rng.gen::<f64>() >= self.cfg.obstacle_prob;
+        self.terrain = if bare {
+            TaskKind::Walk.default_terrain().generate(terrain_seed)?
+        } else {
+            self.terrain_spec.generate(terrain_seed)?
+        };
         let (lo, elev, base) = HFIELD_RANGE;
         let hf = self.terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
         self.sim.set_hfield(&hf.data)?;

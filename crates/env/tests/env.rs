@@ -161,3 +161,21 @@ fn pit_entry_terminates_only_when_asked() {
     assert_eq!(k_on, k_off, "the same step reaches the rim");
     assert!(in_pit_off && !term_off, "without the option the entry alone does not end the episode");
 }
+
+#[test]
+fn obstacle_probability_leaves_some_episodes_bare_and_is_seeded() {
+    let cfg = EnvConfig { task: TaskKind::AvoidSlope, obstacle_prob: 0.5, ..Default::default() };
+    let mut env = HexapodEnv::new(cfg.clone()).expect("env");
+    let has = |env: &mut HexapodEnv, seed| {
+        env.reset(seed).expect("reset");
+        env.terrain().obstacle.is_some()
+    };
+    let draws: Vec<bool> = (0..40).map(|s| has(&mut env, s)).collect();
+    let n = draws.iter().filter(|h| **h).count();
+    assert!((10..=30).contains(&n), "{n} of 40 episodes had the hill at p = 0.5");
+    let mut again = HexapodEnv::new(cfg).expect("env");
+    assert!((0..40).all(|s| has(&mut again, s) == draws[s as usize]), "same seeds, same draws");
+    let mut always =
+        HexapodEnv::new(EnvConfig { task: TaskKind::AvoidSlope, ..Default::default() }).expect("env");
+    assert!((0..10).all(|s| has(&mut always, s)), "the default keeps every obstacle");
+}

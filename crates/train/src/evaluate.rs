@@ -145,6 +145,7 @@ pub fn evaluate(
     // entry look like a fall and hide whether the robot would have got out again.
     let mut cfg = cfg.clone();
     cfg.termination.pit_entry = false;
+    cfg.obstacle_prob = 1.0;
     let mut env = HexapodEnv::new(cfg.clone())?;
     let params = MetricParams::default();
     let task = eval_task(cfg.task);
