@@ -242,11 +242,17 @@ impl HexapodEnv {
     /// Joint targets [rad] the next action is centred on: the neutral pose, or with the gait
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
-        let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        let t = self.end_of_next_step().ok_or(EnvError::NotReset)?;
         match &self.prior {
-            Some(p) => p.centre((ep.step + 1) as f64 * self.dt()),
+            Some(p) => p.centre(t),
             None => Ok(*self.amap.neutral()),
         }
+    }
+
+    /// Episode time [s] at the end of the control period the next action (or the one being
+    /// measured, before the step counter advances) covers; `None` outside an episode.
+    fn end_of_next_step(&self) -> Option<f64> {
+        self.episode.as_ref().map(|ep| (ep.step + 1) as f64 * self.dt())
     }
 
     /// The next action that commands joint targets `q` (for scripted controllers).
@@ -300,7 +306,7 @@ impl HexapodEnv {
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let info = StepInfo {
             terms,
-            t: (ep.step + 1) as f64 * self.dt(),
+            t: self.end_of_next_step().expect("measure runs inside an episode"),
             forward_speed: forward,
             pos,
             rpy: angles,
@@ -316,6 +322,7 @@ impl HexapodEnv {
     }
 
     fn observe(&mut self, out: &mut [f32]) {
+        let phase = self.prior.as_ref().zip(self.end_of_next_step()).map(|(g, t)| g.phase(t));
         let ep = self.episode.as_mut().expect("observe runs inside an episode");
         let sim = &self.sim;
         let idx = sim.indices();
@@ -330,10 +337,6 @@ impl HexapodEnv {
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
-        let phase = self
-            .prior
-            .as_ref()
-            .map(|g| g.phase((ep.step + 1) as f64 * self.substeps as f64 * sim.timestep()));
         write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, phase, out);
         // A diverged state must not poison the learner: non-finite readings become 0 (the
         // episode is terminated, so the value is never bootstrapped from).

@@ -167,16 +167,22 @@ fn hill_measures_as_its_parameters() {
     }
 }
 
-#[test]
-fn pit_measures_as_its_parameters() {
+/// A pit 0.2 m deep, rim radius 0.4 m, 60° walls, centred at `centre`, on flat ground.
+fn fixed_pit(centre: [f64; 2]) -> PitParams {
     let base = NoiseParams { amplitude_m: 0.0, ..NoiseParams::default() };
     let mut p = PitParams { base, ..PitParams::default() };
     p.pit.depth_m = SeedRange::fixed(0.2);
     p.pit.rim_radius_m = SeedRange::fixed(0.4);
     p.pit.wall_slope_deg = SeedRange::fixed(60.0);
+    p.pit.centre_x_m = SeedRange::fixed(centre[0]);
+    p.pit.centre_y_m = SeedRange::fixed(centre[1]);
+    p
+}
+
+#[test]
+fn pit_measures_as_its_parameters() {
+    let mut p = fixed_pit([1.17, -0.13]);
     p.pit.approach_width_m = 0.0;
-    p.pit.centre_x_m = SeedRange::fixed(1.17);
-    p.pit.centre_y_m = SeedRange::fixed(-0.13);
     let t = TerrainSpec::Pit(p).generate(9).expect("generates");
     let (m, pit) = (&t.heightmap, t.pit().expect("pit"));
     let cell = m.resolution();
@@ -213,13 +219,7 @@ fn pit_measures_as_its_parameters() {
 
 #[test]
 fn pit_approach_ring_slopes_down_to_the_rim() {
-    let base = NoiseParams { amplitude_m: 0.0, ..NoiseParams::default() };
-    let mut p = PitParams { base, ..PitParams::default() };
-    p.pit.depth_m = SeedRange::fixed(0.2);
-    p.pit.rim_radius_m = SeedRange::fixed(0.4);
-    p.pit.wall_slope_deg = SeedRange::fixed(60.0);
-    p.pit.centre_x_m = SeedRange::fixed(1.3);
-    p.pit.centre_y_m = SeedRange::fixed(0.1);
+    let p = fixed_pit([1.3, 0.1]);
     let t = TerrainSpec::Pit(p.clone()).generate(4).expect("generates");
     let (m, pit) = (&t.heightmap, t.pit().expect("pit"));
     let (w, s) = (p.pit.approach_width_m, p.pit.approach_slope_deg);

@@ -141,14 +141,15 @@ pub fn evaluate(
     seed: u64,
     episodes: usize,
 ) -> Result<(EvalFile, Vec<Episode>), TrainError> {
-    // One protocol for every controller: a training-only early end at the rim would make an
-    // entry look like a fall and hide whether the robot would have got out again.
+    // One protocol for every controller, whatever its training used: an early end at the rim
+    // would make an entry look like a fall and hide whether the robot got out again, and every
+    // evaluation episode has its obstacle.
     let mut cfg = cfg.clone();
     cfg.termination.pit_entry = false;
     cfg.obstacle_prob = 1.0;
-    let mut env = HexapodEnv::new(cfg.clone())?;
-    let params = MetricParams::default();
     let task = eval_task(cfg.task);
+    let mut env = HexapodEnv::new(cfg)?;
+    let params = MetricParams::default();
     let mut metrics = Vec::with_capacity(episodes);
     let mut eps = Vec::with_capacity(episodes);
     for k in 0..episodes {
