@@ -3,7 +3,7 @@
 //! Each seed's points are averaged into `BINS` equal bins over the algorithm's step range (which also smooths
 //! the noisy per-episode returns); a bin a seed has no point in is filled by linear interpolation between its
 //! neighbouring bins, never extrapolated past the seed's own range. The line is the mean over the seeds with a
-//! value in that bin, the band spans their minimum to maximum.
+//! value in that bin, the band spans their minimum to maximum (no band for a single seed).
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -160,10 +160,18 @@ impl Figure for TrainingCurves {
             .draw()?;
         for (i, algo, pts) in &bands {
             let c = algo_colour(&algo.algo, *i);
-            let mut outline: Vec<(f64, f64)> = pts.iter().map(|p| (p.step, p.high)).collect();
-            outline.extend(pts.iter().rev().map(|p| (p.step, p.low)));
-            chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.22).filled())))?;
-            chart.draw_series(LineSeries::new(pts.iter().map(|p| (p.step, p.mean)), c.stroke_width(LINE)))?;
+            if algo.seeds.len() > 1 {
+                let mut outline: Vec<(f64, f64)> = pts.iter().map(|p| (p.step, p.high)).collect();
+                outline.extend(pts.iter().rev().map(|p| (p.step, p.low)));
+                chart.draw_series(std::iter::once(Polygon::new(outline, c.mix(0.22).filled())))?;
+            }
+            // Segment by segment: plotters joins a thick polyline with unlimited miters, so a noisy single-seed
+            // curve's sharp zig-zags drew spikes far past the plot area.
+            let style = c.stroke_width(LINE);
+            let segments = pts
+                .windows(2)
+                .map(|w| PathElement::new(vec![(w[0].step, w[0].mean), (w[1].step, w[1].mean)], style));
+            chart.draw_series(segments)?;
         }
         draw_column(&side, &self.legend(), 90)
     }
