@@ -11,6 +11,7 @@ pub mod bench;
 pub mod config;
 mod env;
 pub mod gait_prior;
+pub mod mirror;
 pub mod obs;
 pub mod reward;
 pub mod task;

@@ -56,3 +56,19 @@ fn scripted_targets_invert_through_the_moving_centre() {
         env.step(&a).expect("step");
     }
 }
+
+#[test]
+fn mirrored_gait_is_the_gait_half_a_period_later() {
+    use hexapod_env::mirror::joint_mirror;
+    let p = TripodParams::fast();
+    let gait = TripodGait::new(RobotSpec::jethexa(), p.clone());
+    let m = joint_mirror();
+    for k in 0..20 {
+        let t = p.ramp_time + 0.037 * k as f64;
+        let (now, later) = (gait.targets(t).expect("ok"), gait.targets(t + 0.5 * p.period).expect("ok"));
+        for (j, &(src, sign)) in m.iter().enumerate() {
+            let reflected = f64::from(sign) * now[src];
+            assert!((reflected - later[j]).abs() < 1e-9, "t {t}: joint {j} {reflected} vs {}", later[j]);
+        }
+    }
+}

@@ -54,4 +54,9 @@ pub trait VecEnv {
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), Self::Error>;
     /// Applies `actions` (`[num_envs, act_dim]`, in `[-1, 1]`) and fills `out`.
     fn step(&mut self, actions: &[f32], out: &mut StepBatch) -> Result<(), Self::Error>;
+    /// The env's left–right reflection of observations and actions, if it has one (for
+    /// [`crate::ReplayConfig::mirror`]). Default: none.
+    fn mirror(&self) -> Option<crate::Mirror> {
+        None
+    }
 }

@@ -14,7 +14,7 @@
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! let mut env = Pendulum::new(2);
 //! let cfg = SacConfig {
-//!     replay: ReplayConfig { buffer_size: 10_000, batch_size: 32, learning_starts: 100, updates_per_step: 1 },
+//!     replay: ReplayConfig { buffer_size: 10_000, batch_size: 32, learning_starts: 100, ..ReplayConfig::default() },
 //!     actor: ActorArch::Mlp { hidden: vec![32, 32] },
 //!     critic_hidden: vec![32, 32],
 //!     ..SacConfig::default()
@@ -48,6 +48,7 @@ pub mod checkpoint;
 pub mod critic;
 pub mod env;
 pub mod export;
+pub mod mirror;
 pub mod nets;
 pub mod normalize;
 pub mod offpolicy;
@@ -61,6 +62,7 @@ pub use bench::{bench_learner, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
+pub use mirror::{Mirror, SignedPerm};
 pub use nets::{ActorArch, BranchConfig};
 pub use normalize::RunningNorm;
 pub use offpolicy::{

@@ -8,7 +8,9 @@
 //! every update's losses and may stop the run.
 
 use crate::env::{StepBatch, VecEnv};
+use crate::mirror::Mirror;
 use crate::replay::{Batch, ReplayBuffer};
+use crate::RlError;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -26,11 +28,21 @@ pub struct ReplayConfig {
     pub learning_starts: u64,
     /// Gradient steps per env transition (default 1, Algorithm 1).
     pub updates_per_step: usize,
+    /// Also store the left–right mirror image of every transition (default false; our addition,
+    /// see [`crate::mirror`]). Needs an env with [`VecEnv::mirror`]; the buffer then fills twice as
+    /// fast, while `learning_starts` and `updates_per_step` still count env transitions.
+    pub mirror: bool,
 }
 
 impl Default for ReplayConfig {
     fn default() -> Self {
-        Self { buffer_size: 1_000_000, batch_size: 256, learning_starts: 10_000, updates_per_step: 1 }
+        Self {
+            buffer_size: 1_000_000,
+            batch_size: 256,
+            learning_starts: 10_000,
+            updates_per_step: 1,
+            mirror: false,
+        }
     }
 }
 
@@ -40,6 +52,17 @@ impl ReplayConfig {
         crate::check_range("replay.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
         crate::check_range("replay.batch_size", self.batch_size as f64, 1.0, f64::MAX)
     }
+}
+
+/// Why [`OffPolicyTrainer::new`] failed.
+#[derive(Debug, thiserror::Error)]
+pub enum OffPolicyInitError<E: std::error::Error + 'static> {
+    /// The replay config does not fit the env.
+    #[error(transparent)]
+    Config(#[from] RlError),
+    /// The env's reset failed.
+    #[error(transparent)]
+    Env(E),
 }
 
 /// What an off-policy learner exposes to the shared loop.
@@ -98,17 +121,60 @@ pub struct OffPolicyTrainer {
     act: Vec<f32>,
     step: StepBatch,
     batch: Batch,
+    mirror: Option<MirrorScratch>,
     ep_ret: Vec<f32>,
     ep_len: Vec<u32>,
 }
 
+/// The env's reflection and buffers for one mirrored transition.
+#[derive(Clone, Debug)]
+struct MirrorScratch {
+    map: Mirror,
+    obs: Vec<f32>,
+    act: Vec<f32>,
+    next: Vec<f32>,
+}
+
+impl MirrorScratch {
+    fn push(&mut self, replay: &mut ReplayBuffer, t: (&[f32], &[f32], f32, &[f32], bool, bool)) {
+        let (obs, act, rew, next, terminated, truncated) = t;
+        self.map.obs.apply(obs, &mut self.obs);
+        self.map.act.apply(act, &mut self.act);
+        self.map.obs.apply(next, &mut self.next);
+        replay.push(&self.obs, &self.act, rew, &self.next, terminated, truncated);
+    }
+}
+
 impl OffPolicyTrainer {
-    /// Allocates the replay buffer and resets `env` with `seed`.
-    pub fn new<E: VecEnv>(cfg: ReplayConfig, env: &mut E, seed: u64) -> Result<Self, E::Error> {
+    /// Allocates the replay buffer and resets `env` with `seed`. With `cfg.mirror` the env's
+    /// reflection is taken now; an env without one, or one whose widths do not match, is a
+    /// config error.
+    pub fn new<E: VecEnv>(
+        cfg: ReplayConfig,
+        env: &mut E,
+        seed: u64,
+    ) -> Result<Self, OffPolicyInitError<E::Error>> {
         let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        let mirror = if cfg.mirror {
+            let map = env
+                .mirror()
+                .ok_or_else(|| RlError::Config("`replay.mirror`: this env has no mirror symmetry".into()))?;
+            if map.obs.len() != o || map.act.len() != a {
+                return Err(RlError::Config(format!(
+                    "`replay.mirror`: the env's reflection maps {}/{} values, the env has {o}/{a}",
+                    map.obs.len(),
+                    map.act.len()
+                ))
+                .into());
+            }
+            Some(MirrorScratch { map, obs: vec![0.0; o], act: vec![0.0; a], next: vec![0.0; o] })
+        } else {
+            None
+        };
         let mut obs = vec![0.0; n * o];
-        env.reset(seed, &mut obs)?;
+        env.reset(seed, &mut obs).map_err(OffPolicyInitError::Env)?;
         Ok(Self {
+            mirror,
             replay: ReplayBuffer::new(cfg.buffer_size.max(1), o, a),
             batch: Batch::new(cfg.batch_size.max(1), o, a),
             cfg,
@@ -145,6 +211,12 @@ impl OffPolicyTrainer {
                     if s.done(i) { &s.final_obs[i * o..(i + 1) * o] } else { &s.obs[i * o..(i + 1) * o] };
                 let (obs_i, act_i) = (&self.obs[i * o..(i + 1) * o], &self.act[i * a..(i + 1) * a]);
                 self.replay.push(obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]);
+                if let Some(m) = self.mirror.as_mut() {
+                    m.push(
+                        &mut self.replay,
+                        (obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]),
+                    );
+                }
                 self.ep_ret[i] += s.reward[i];
                 self.ep_len[i] += 1;
                 self.env_steps += 1;

@@ -73,6 +73,13 @@ impl VecEnv for Pendulum {
         1
     }
 
+    /// θ → −θ: `[cos θ, −sin θ, −θ̇]`, torque −u; the cost is even in all three.
+    fn mirror(&self) -> Option<crate::Mirror> {
+        let obs = crate::SignedPerm::new(&[(0, 1.0), (1, -1.0), (2, -1.0)]).ok()?;
+        let act = crate::SignedPerm::new(&[(0, -1.0)]).ok()?;
+        Some(crate::Mirror { obs, act })
+    }
+
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), NoError> {
         for i in 0..self.num_envs() {
             self.rngs[i] = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(0x9E37_79B9).wrapping_add(i as u64));

@@ -71,20 +71,28 @@ fn pendulum_is_deterministic_and_truncates_at_200_steps() {
     assert_ne!(out.final_obs, out.obs, "auto-reset keeps the final observation apart");
 }
 
-#[test]
-fn truncated_transition_stores_final_obs_and_is_not_terminal() {
-    use hexapod_rl::{OffPolicyTrainer, ReplayConfig, Sac};
-    let replay =
-        ReplayConfig { buffer_size: 500, batch_size: 8, learning_starts: 10_000, updates_per_step: 1 };
+/// A SAC agent with 8-unit networks, a one-pendulum env and a trainer over `replay`.
+fn tiny_sac_on_pendulum(
+    replay: hexapod_rl::ReplayConfig,
+) -> (hexapod_rl::Sac, Pendulum, hexapod_rl::OffPolicyTrainer) {
     let cfg = SacConfig {
         replay: replay.clone(),
         actor: ActorArch::Mlp { hidden: vec![8] },
         critic_hidden: vec![8],
         ..SacConfig::default()
     };
-    let mut sac = Sac::new(cfg, 3, 1, 1).expect("sac");
+    let sac = hexapod_rl::Sac::new(cfg, 3, 1, 1).expect("sac");
     let mut env = Pendulum::new(1);
-    let mut trainer = OffPolicyTrainer::new(replay, &mut env, 3).expect("reset");
+    let trainer = hexapod_rl::OffPolicyTrainer::new(replay, &mut env, 3).expect("reset");
+    (sac, env, trainer)
+}
+
+#[test]
+fn truncated_transition_stores_final_obs_and_is_not_terminal() {
+    use hexapod_rl::ReplayConfig;
+    let replay =
+        ReplayConfig { buffer_size: 500, batch_size: 8, learning_starts: 10_000, ..ReplayConfig::default() };
+    let (mut sac, mut env, mut trainer) = tiny_sac_on_pendulum(replay);
     let mut ends = 0;
     let flow = trainer
         .run(&mut sac, &mut env, 201, &mut |ev| {
@@ -106,4 +114,60 @@ fn truncated_transition_stores_final_obs_and_is_not_terminal() {
     assert!(dist(s, s_next) < 1.0, "final observation continues the episode");
     assert_ne!(s_next, s_reset);
     assert_eq!(&rb.next_obs[198 * 3..199 * 3], s);
+}
+
+#[test]
+fn mirror_stores_each_transition_and_its_reflection() {
+    use hexapod_rl::ReplayConfig;
+    let replay = ReplayConfig {
+        buffer_size: 500,
+        batch_size: 8,
+        learning_starts: 10_000,
+        mirror: true,
+        ..Default::default()
+    };
+    let (mut sac, mut env, mut trainer) = tiny_sac_on_pendulum(replay);
+    let flow =
+        trainer.run(&mut sac, &mut env, 10, &mut |_| std::ops::ControlFlow::Continue(())).expect("run");
+    assert!(flow.is_continue());
+    let rb = &trainer.replay;
+    assert_eq!((trainer.env_steps, rb.len), (10, 20), "env steps count env transitions only");
+    for k in [0, 9] {
+        let (a, b) = (2 * k, 2 * k + 1);
+        let flip = |v: &[f32]| [v[0], -v[1], -v[2]];
+        assert_eq!(flip(&rb.obs[3 * a..3 * a + 3]), rb.obs[3 * b..3 * b + 3]);
+        assert_eq!(flip(&rb.next_obs[3 * a..3 * a + 3]), rb.next_obs[3 * b..3 * b + 3]);
+        assert_eq!(-rb.act[a], rb.act[b]);
+        assert_eq!(rb.rew[a], rb.rew[b]);
+    }
+}
+
+/// The pendulum without its reflection.
+struct Asymmetric(Pendulum);
+
+impl VecEnv for Asymmetric {
+    type Error = <Pendulum as VecEnv>::Error;
+    fn num_envs(&self) -> usize {
+        self.0.num_envs()
+    }
+    fn obs_dim(&self) -> usize {
+        self.0.obs_dim()
+    }
+    fn act_dim(&self) -> usize {
+        self.0.act_dim()
+    }
+    fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), Self::Error> {
+        self.0.reset(seed, obs_out)
+    }
+    fn step(&mut self, actions: &[f32], out: &mut hexapod_rl::StepBatch) -> Result<(), Self::Error> {
+        self.0.step(actions, out)
+    }
+}
+
+#[test]
+fn mirror_without_an_env_reflection_is_a_config_error() {
+    use hexapod_rl::{OffPolicyTrainer, ReplayConfig};
+    let replay = ReplayConfig { mirror: true, ..Default::default() };
+    let e = OffPolicyTrainer::new(replay, &mut Asymmetric(Pendulum::new(1)), 1).expect_err("no mirror");
+    assert!(e.to_string().contains("replay.mirror"), "{e}");
 }

@@ -97,6 +97,13 @@ impl hexapod_rl::VecEnv for RlEnv {
         18
     }
 
+    fn mirror(&self) -> Option<hexapod_rl::Mirror> {
+        use hexapod_env::mirror::{joint_mirror, obs_mirror};
+        let obs = hexapod_rl::SignedPerm::new(&obs_mirror(self.inner.first().layout())).ok()?;
+        let act = hexapod_rl::SignedPerm::new(&joint_mirror()).ok()?;
+        Some(hexapod_rl::Mirror { obs, act })
+    }
+
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), EnvError> {
         self.running.iter_mut().for_each(|r| *r = Running::default());
         self.inner.reset(seed, obs_out)

@@ -43,6 +43,9 @@ pub enum TrainError {
     /// The learner could not be built.
     #[error(transparent)]
     Rl(#[from] hexapod_rl::RlError),
+    /// The off-policy trainer could not start (replay config or env reset).
+    #[error(transparent)]
+    OffPolicyInit(#[from] hexapod_rl::offpolicy::OffPolicyInitError<hexapod_env::EnvError>),
     /// A checkpoint or policy file problem.
     #[error(transparent)]
     Checkpoint(#[from] hexapod_rl::CheckpointError),

@@ -6,7 +6,7 @@ use std::ops::ControlFlow;
 
 /// Small-network replay settings for the pendulum.
 pub fn pendulum_replay(learning_starts: u64) -> ReplayConfig {
-    ReplayConfig { buffer_size: 20_000, batch_size: 128, learning_starts, updates_per_step: 1 }
+    ReplayConfig { buffer_size: 20_000, batch_size: 128, learning_starts, ..ReplayConfig::default() }
 }
 
 /// `[64, 64]` actor.

@@ -1,0 +1,97 @@
+//! Mirror-symmetry augmentation of off-policy data (our addition, not the paper's).
+//!
+//! A robot that is symmetric about its sagittal plane, on terrain whose distribution is too, has a
+//! mirror twin for every transition: reflect the state, the action and the next state, keep the
+//! reward. Storing both in replay doubles the data for free and, more to the point, leaves the
+//! learner no reason to prefer one side: a policy fitted to mirrored data cannot settle on a fixed
+//! detour to the left on ground that gives no cue, the failure `docs/experiments.md` records for
+//! the avoid tasks. The environment supplies the reflection (see [`crate::VecEnv::mirror`]).
+
+use crate::RlError;
+
+/// `out[i] = sign[i] · x[src[i]]`: a permutation with sign flips, its own inverse.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SignedPerm {
+    src: Vec<usize>,
+    sign: Vec<f32>,
+}
+
+impl SignedPerm {
+    /// Builds the map from `(source index, sign)` per output entry. Rejects anything that is not
+    /// a permutation, a sign other than ±1, or a map that is not an involution (mirroring twice
+    /// must give back the original).
+    pub fn new(entries: &[(usize, f32)]) -> Result<Self, RlError> {
+        let n = entries.len();
+        let mut seen = vec![false; n];
+        for (i, &(s, g)) in entries.iter().enumerate() {
+            if s >= n || std::mem::replace(&mut seen[s], true) {
+                return Err(RlError::Config(format!(
+                    "mirror: entry {i} reads index {s}, not a permutation of {n}"
+                )));
+            }
+            if g != 1.0 && g != -1.0 {
+                return Err(RlError::Config(format!("mirror: entry {i} has sign {g}, expected ±1")));
+            }
+        }
+        for (i, &(s, g)) in entries.iter().enumerate() {
+            let (back, g2) = entries[s];
+            if back != i || g * g2 != 1.0 {
+                return Err(RlError::Config(format!("mirror: entry {i} does not map back to itself")));
+            }
+        }
+        Ok(Self { src: entries.iter().map(|e| e.0).collect(), sign: entries.iter().map(|e| e.1).collect() })
+    }
+
+    /// Width of the vectors it maps.
+    pub fn len(&self) -> usize {
+        self.src.len()
+    }
+
+    /// Whether it maps empty vectors.
+    pub fn is_empty(&self) -> bool {
+        self.src.is_empty()
+    }
+
+    /// Writes the reflection of `x` into `out` (both [`Self::len`] wide).
+    pub fn apply(&self, x: &[f32], out: &mut [f32]) {
+        debug_assert!(x.len() == self.len() && out.len() == self.len());
+        for ((o, &s), &g) in out.iter_mut().zip(&self.src).zip(&self.sign) {
+            *o = g * x[s];
+        }
+    }
+}
+
+/// The reflection of an environment's observations and actions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mirror {
+    /// Observation map.
+    pub obs: SignedPerm,
+    /// Action map.
+    pub act: SignedPerm,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn swap_with_sign_is_its_own_inverse() {
+        let m = SignedPerm::new(&[(1, 1.0), (0, 1.0), (2, -1.0)]).expect("valid");
+        let x = [1.0, 2.0, 3.0];
+        let mut y = [0.0; 3];
+        m.apply(&x, &mut y);
+        assert_eq!(y, [2.0, 1.0, -3.0]);
+        let mut z = [0.0; 3];
+        m.apply(&y, &mut z);
+        assert_eq!(z, x);
+    }
+
+    #[test]
+    fn rejects_non_permutations_bad_signs_and_non_involutions() {
+        assert!(SignedPerm::new(&[(0, 1.0), (0, 1.0)]).is_err(), "index read twice");
+        assert!(SignedPerm::new(&[(0, 1.0), (2, 1.0)]).is_err(), "index out of range");
+        assert!(SignedPerm::new(&[(0, 0.5)]).is_err(), "sign not ±1");
+        assert!(SignedPerm::new(&[(1, 1.0), (2, 1.0), (0, 1.0)]).is_err(), "3-cycle");
+        assert!(SignedPerm::new(&[(1, 1.0), (0, -1.0)]).is_err(), "swap whose signs do not cancel");
+    }
+}
