@@ -2,6 +2,7 @@
 """Print the README's results table from the eval folders `hexapod demo` writes.
 
     python3 scripts/results-table.py report/evals
+Rows "no obstacle (control)" come from report/controls (the avoid policy on obstacle-free perlin ground), when present.
 Each cell is the mean over the episodes (± sample std); counts are summed. "evasion onset" is how far along
 the start heading the path first leaves the start line (the evaluator's threshold): the paper's "detected at x"."""
 import json
@@ -34,15 +35,17 @@ def main(root):
           "roll std [rad] | "
           "pitch std [rad] | vertical std [mm] | falls | pit entries | hill climbed | passed | success |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    controls = pathlib.Path(root).parent / "controls"
     for task in ["walk", "avoid-pit", "avoid-slope"]:
-        for ctrl in ["policy", "tripod"]:
-            f = pathlib.Path(root) / f"{task}_{ctrl}" / "eval.json"
+        rows = [(pathlib.Path(root) / f"{task}_{c}" / "eval.json", n) for c, n in
+                [("policy", "SAC (shipped)"), ("tripod", "tripod gait (fast)")]]
+        rows.insert(1, (controls / f"{task}_policy_on_walk" / "eval.json", "SAC (shipped), no obstacle (control)"))
+        for f, name in rows:
             if not f.is_file():
                 continue
             e = json.loads(f.read_text())
             s, n = e["summary"], len(e["episodes"])
-            name = "SAC (shipped)" if ctrl == "policy" else "tripod gait (fast)"
-            onset = "—" if task == "walk" else cell(s, "evasion_onset_m", 2)
+            onset = "—" if e["task"] == "walk" and "control" not in name else cell(s, "evasion_onset_m", 2)
             print(f"| {task} | {name} | {n} | {cell(s, 'mean_speed_mps')} | {cell(s, 'time_to_target_s', 2)} | "
                   f"{cell(s, 'lateral_deviation_max_m')} | {onset} | {cell(s, 'roll_std_rad')} | {cell(s, 'pitch_std_rad')} | "
                   f"{cell(s, 'vertical_std_mm', 2)} | {count(s, 'falls')} | {count(s, 'pit_entries')} | "

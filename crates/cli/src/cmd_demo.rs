@@ -1,6 +1,8 @@
 //! `hexapod demo`: the first thing a new user runs. Evaluates the shipped policies
 //! (`policies/<task>/`) and the tripod-gait baseline on the three tasks, on held-out terrain
-//! seeds, and writes the report with the shipped training curves (`policies/curves/`).
+//! seeds, and writes the report with the shipped training curves (`policies/curves/`). Each avoid
+//! policy is also run on obstacle-free perlin ground (`<out>/controls/`), the check that its
+//! detour answers the obstacle.
 
 use std::path::{Path, PathBuf};
 
@@ -60,7 +62,13 @@ pub fn run(d: DemoArgs) -> Result<()> {
         let policy_dir = d.policies.join(task);
         if cmd_eval::policy_file(&policy_dir).is_ok() {
             let a = EvalArgs { policy: Some(policy_dir), controller: "policy".into(), ..base.clone() };
-            eval_into(&runs.join(format!("{task}_policy")), a)?;
+            eval_into(&runs.join(format!("{task}_policy")), a.clone())?;
+            if task != "walk" {
+                // The control: the same policy where there is nothing to avoid. A detour here is a
+                // fixed manoeuvre, not perception. Kept out of the figures' inputs.
+                let control = EvalArgs { task: "walk".into(), ..a };
+                eval_into(&d.out.join("controls").join(format!("{task}_policy_on_walk")), control)?;
+            }
         } else {
             println!("{task:28} no shipped policy in {}", policy_dir.display());
         }
