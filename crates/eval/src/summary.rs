@@ -96,6 +96,10 @@ pub struct EvalFile {
     pub params: MetricParams,
     /// One object per episode.
     pub episodes: Vec<EpisodeMetrics>,
+    /// Ground truth of each episode's obstacle, in the order of `episodes` (absent from files
+    /// written before it was recorded), so a failure can be traced to where the obstacle was.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub obstacles: Vec<crate::obstacle::Obstacle>,
     /// Per-key statistics over `episodes`.
     pub summary: Summary,
 }
@@ -110,7 +114,16 @@ impl EvalFile {
         episodes: Vec<EpisodeMetrics>,
     ) -> Result<Self> {
         let summary = summarise(&episodes)?;
-        Ok(Self { task, seed, policy: policy.into(), controller: None, params, episodes, summary })
+        Ok(Self {
+            task,
+            seed,
+            policy: policy.into(),
+            controller: None,
+            params,
+            episodes,
+            obstacles: Vec::new(),
+            summary,
+        })
     }
 
     /// Writes pretty JSON atomically.

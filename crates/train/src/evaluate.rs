@@ -159,5 +159,6 @@ pub fn evaluate(
     }
     let mut file = EvalFile::new(task, seed, ctrl.name(), params, metrics)?;
     file.controller = Some(ctrl.name());
+    file.obstacles = eps.iter().map(|e| obstacle_of(&e.terrain)).collect();
     Ok((file, eps))
 }
