@@ -23,14 +23,13 @@ pub struct DemoArgs {
     pub seed: u64,
 }
 
-fn eval_into(dir: &Path, a: EvalArgs) -> Result<()> {
-    let label = format!("{} on {}", a.controller, a.task);
+fn eval_into(dir: &Path, a: EvalArgs, label: &str) -> Result<()> {
     let v = cmd_eval::run(EvalArgs { out_dir: Some(dir.to_path_buf()), ..a })?;
     let s = &v["summary"];
     let get = |k: &str| s[k]["mean"].as_f64().map(|x| format!("{x:.3}")).unwrap_or_else(|| "—".into());
     let sum = |k: &str| s[k]["sum"].as_f64().map(|x| format!("{x:.0}")).unwrap_or_else(|| "—".into());
     println!(
-        "{label:28} speed {} m/s  lateral {} m  roll/pitch std {}/{} rad  falls {}  success {}/{}",
+        "{label:32} speed {} m/s  lateral {} m  roll/pitch std {}/{} rad  falls {}  success {}/{}",
         get("mean_speed_mps"),
         get("lateral_deviation_max_m"),
         get("roll_std_rad"),
@@ -62,17 +61,18 @@ pub fn run(d: DemoArgs) -> Result<()> {
         let policy_dir = d.policies.join(task);
         if cmd_eval::policy_file(&policy_dir).is_ok() {
             let a = EvalArgs { policy: Some(policy_dir), controller: "policy".into(), ..base.clone() };
-            eval_into(&runs.join(format!("{task}_policy")), a.clone())?;
+            eval_into(&runs.join(format!("{task}_policy")), a.clone(), &format!("policy on {task}"))?;
             if task != "walk" {
                 // The control: the same policy where there is nothing to avoid. A detour here is a
                 // fixed manoeuvre, not perception. Kept out of the figures' inputs.
                 let control = EvalArgs { task: "walk".into(), ..a };
-                eval_into(&d.out.join("controls").join(format!("{task}_policy_on_walk")), control)?;
+                let label = format!("{task} policy, no obstacle");
+                eval_into(&d.out.join("controls").join(format!("{task}_policy_on_walk")), control, &label)?;
             }
         } else {
             println!("{task:28} no shipped policy in {}", policy_dir.display());
         }
-        eval_into(&runs.join(format!("{task}_tripod")), base)?;
+        eval_into(&runs.join(format!("{task}_tripod")), base, &format!("tripod on {task}"))?;
     }
     let curves = d.policies.join("curves");
     if curves.is_dir() {
