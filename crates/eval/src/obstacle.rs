@@ -16,6 +16,11 @@ pub enum Obstacle {
         centre: [f64; 2],
         /// Horizontal radius of the rim [m].
         rim_radius: f64,
+        /// Width of the sloped approach ring outside the rim, where the ground starts to fall
+        /// towards it [m]; drawn on the path figure, not part of "in the pit". 0 in files
+        /// written before it was recorded.
+        #[serde(default)]
+        approach_width: f64,
     },
     /// An impassable hill: its footprint is the disc of `base_radius` around `centre`.
     Hill {
@@ -33,7 +38,7 @@ impl Obstacle {
     pub fn footprint(&self) -> Option<([f64; 2], f64)> {
         match *self {
             Obstacle::None => None,
-            Obstacle::Pit { centre, rim_radius } => Some((centre, rim_radius)),
+            Obstacle::Pit { centre, rim_radius, .. } => Some((centre, rim_radius)),
             Obstacle::Hill { centre, base_radius, .. } => Some((centre, base_radius)),
         }
     }

@@ -85,13 +85,13 @@ fn path_clipping_the_pit_rim_with_a_foot_counts_one_entry() {
     // Torso walks y = 0 past a pit centred 0.45 m to the side, rim 0.4 m: the torso stays 5 cm outside the rim,
     // but the left feet (0.15–0.19 m to the side) cut into it. One continuous entry.
     let tr = straight(0.4, 0.0, 0.0, 0.0, 8.0);
-    let pit = Obstacle::Pit { centre: [1.5, 0.45], rim_radius: 0.4 };
+    let pit = Obstacle::Pit { centre: [1.5, 0.45], rim_radius: 0.4, approach_width: 0.0 };
     assert_eq!(pit_entries(&tr, &pit), 1);
     assert_eq!(passed_obstacle(&tr, &pit), Some(true));
     let m = episode_metrics(&tr, &pit, Task::AvoidPit, &MetricParams::default()).expect("metrics");
     assert!(!m.success);
     // 0.7 m to the side the feet stay out: success.
-    let clear = Obstacle::Pit { centre: [1.5, 0.7], rim_radius: 0.4 };
+    let clear = Obstacle::Pit { centre: [1.5, 0.7], rim_radius: 0.4, approach_width: 0.0 };
     let m = episode_metrics(&tr, &clear, Task::AvoidPit, &MetricParams::default()).expect("metrics");
     assert_eq!(m.pit_entries, 0);
     assert!(m.success);
@@ -104,14 +104,14 @@ fn wobbling_over_the_rim_counts_each_entry() {
     // y = 0.15 + 0.19 = 0.34; in the trough between them every foot is out. Two entry events.
     let w = 2.0 * std::f64::consts::PI;
     let tr = trace_from(0.02, 401, 0.0, |t| [0.4 * t, 0.15 * (w * t).sin(), 0.12, 0.0, 0.0, 0.4, 0.0]);
-    let pit = Obstacle::Pit { centre: [1.9, 0.7], rim_radius: 0.45 };
+    let pit = Obstacle::Pit { centre: [1.9, 0.7], rim_radius: 0.45, approach_width: 0.0 };
     assert_eq!(pit_entries(&tr, &pit), 2);
 }
 
 #[test]
 fn stopping_before_the_obstacle_has_not_passed_it() {
     let tr = straight(0.4, 0.0, 0.0, 0.0, 2.0); // reaches x = 0.8
-    let pit = Obstacle::Pit { centre: [1.5, 0.0], rim_radius: 0.3 };
+    let pit = Obstacle::Pit { centre: [1.5, 0.0], rim_radius: 0.3, approach_width: 0.0 };
     assert_eq!(passed_obstacle(&tr, &pit), Some(false));
     assert_eq!(pit_entries(&tr, &pit), 0);
     let m = episode_metrics(&tr, &pit, Task::AvoidPit, &MetricParams::default()).expect("metrics");

@@ -30,7 +30,7 @@ fn curves(algo: &str, top: f64, seeds: u64) -> AlgoCurves {
 fn run(label: &str, phase: f64, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -> EvalRun {
     let terrain = move |x: f64, y: f64| -> f64 {
         match obstacle {
-            Obstacle::Pit { centre, rim_radius } => {
+            Obstacle::Pit { centre, rim_radius, .. } => {
                 let d = (x - centre[0]).hypot(y - centre[1]);
                 if d < rim_radius {
                     -0.25 * (1.0 - (d / rim_radius).powi(2))
@@ -62,7 +62,7 @@ fn detour(centre_x: f64, width: f64, side: f64) -> impl Fn(f64) -> f64 {
 
 #[test]
 fn report_writes_every_figure_non_empty() {
-    let pit = Obstacle::Pit { centre: [1.6, 0.0], rim_radius: 0.35 };
+    let pit = Obstacle::Pit { centre: [1.6, 0.0], rim_radius: 0.35, approach_width: 0.0 };
     let hill = Obstacle::Hill { centre: [1.8, 0.05], base_radius: 0.45, height: 0.3 };
     let inputs = ReportInputs {
         title: "Synthetic report".into(),

@@ -46,7 +46,7 @@ fn malformed_trace_names_file_and_line() {
 #[test]
 fn summary_has_mean_std_interval_and_sums() {
     let p = MetricParams::default();
-    let pit = Obstacle::Pit { centre: [1.5, 0.45], rim_radius: 0.4 };
+    let pit = Obstacle::Pit { centre: [1.5, 0.45], rim_radius: 0.4, approach_width: 0.0 };
     let eps: Vec<_> = [0.3, 0.4, 0.5]
         .iter()
         .map(|&v| {

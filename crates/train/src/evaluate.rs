@@ -66,7 +66,11 @@ impl Controller for TripodController {
 pub fn obstacle_of(t: &Terrain) -> Obstacle {
     match &t.obstacle {
         None => Obstacle::None,
-        Some(TerrainObstacle::Pit(p)) => Obstacle::Pit { centre: p.centre_m, rim_radius: p.rim_radius_m },
+        Some(TerrainObstacle::Pit(p)) => Obstacle::Pit {
+            centre: p.centre_m,
+            rim_radius: p.rim_radius_m,
+            approach_width: p.approach_width_m,
+        },
         Some(TerrainObstacle::Hill(h)) => {
             Obstacle::Hill { centre: h.centre_m, base_radius: h.base_radius_m, height: h.height_m }
         }

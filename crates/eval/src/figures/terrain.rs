@@ -146,12 +146,24 @@ impl TerrainMap {
     ) -> DrawResult<DB> {
         let Some((c, r)) = self.obstacle.footprint() else { return Ok(()) };
         let label = if matches!(self.obstacle, Obstacle::Pit { .. }) { "pit rim" } else { "hill base" };
-        let ring: Vec<(f64, f64)> = (0..=144)
-            .map(|k| {
-                let a = k as f64 / 144.0 * std::f64::consts::TAU;
-                (c[0] + r * a.cos(), c[1] + r * a.sin())
-            })
-            .collect();
+        let circle = |r: f64| -> Vec<(f64, f64)> {
+            (0..=144)
+                .map(|k| {
+                    let a = k as f64 / 144.0 * std::f64::consts::TAU;
+                    (c[0] + r * a.cos(), c[1] + r * a.sin())
+                })
+                .collect()
+        };
+        if let Obstacle::Pit { approach_width, .. } = self.obstacle {
+            if approach_width > 0.0 {
+                let style = RGBColor(220, 0, 0).mix(0.6).stroke_width(2);
+                chart
+                    .draw_series(DashedLineSeries::new(circle(r + approach_width), 6, 8, style))?
+                    .label("pit approach (ground falls to the rim)")
+                    .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], style));
+            }
+        }
+        let ring = circle(r);
         let style = RGBColor(220, 0, 0).stroke_width(4);
         chart.draw_series(std::iter::once(PathElement::new(ring.clone(), WHITE.stroke_width(8))))?;
         chart
