@@ -83,6 +83,8 @@ struct Episode {
     yaw0: f64,
     prev_action: [f32; 18],
     prev_targets: [f64; 18],
+    /// Phase the gait prior's cycle started at (0 or ½).
+    phase0: f64,
     rng: ChaCha8Rng,
 }
 
@@ -191,18 +193,21 @@ impl HexapodEnv {
         } else {
             0.0
         };
+        // Drawn only when asked for, so other configs keep their episode streams.
+        let phase0 = if self.cfg.gait_prior.random_start_phase && rng.gen::<bool>() { 0.5 } else { 0.0 };
         let [x, y] = self.cfg.spawn_xy;
         spawn(&mut self.sim, &self.spec, &self.terrain.heightmap, x, y, yaw)?;
         // Settle in the pose the first action is centred on (the gait's start with a prior).
         let pose = match &self.prior {
-            Some(p) => p.centre(0.0)?,
+            Some(p) => p.centre(0.0, phase0)?,
             None => *self.amap.neutral(),
         };
         for _ in 0..self.cfg.settle_steps {
             self.sim.step_control(&pose, &pose, self.substeps);
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
-        self.episode = Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, rng });
+        self.episode =
+            Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, phase0, rng });
         self.observe(obs);
         Ok(())
     }
@@ -243,8 +248,9 @@ impl HexapodEnv {
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
         let t = self.end_of_next_step().ok_or(EnvError::NotReset)?;
+        let phase0 = self.episode.as_ref().map_or(0.0, |ep| ep.phase0);
         match &self.prior {
-            Some(p) => p.centre(t),
+            Some(p) => p.centre(t, phase0),
             None => Ok(*self.amap.neutral()),
         }
     }
@@ -322,7 +328,8 @@ impl HexapodEnv {
     }
 
     fn observe(&mut self, out: &mut [f32]) {
-        let phase = self.prior.as_ref().zip(self.end_of_next_step()).map(|(g, t)| g.phase(t));
+        let phase0 = self.episode.as_ref().map_or(0.0, |ep| ep.phase0);
+        let phase = self.prior.as_ref().zip(self.end_of_next_step()).map(|(g, t)| g.phase(t, phase0));
         let ep = self.episode.as_mut().expect("observe runs inside an episode");
         let sim = &self.sim;
         let idx = sim.indices();

@@ -23,11 +23,15 @@ pub struct GaitPriorConfig {
     /// The gait. Default the `fast` preset (stride 0.12 m, period 0.5 s, step 0.025 m,
     /// body 0.09 m, ramp 0.5 s; nominal 0.48 m/s, 0.44 m/s measured on perlin).
     pub gait: TripodParams,
+    /// Start each episode's gait at phase 0 or ½ (which tripod lifts first), drawn from the
+    /// episode's seed. With it the start states are mirror-symmetric, as `replay.mirror`
+    /// assumes (see `crate::mirror`). Default false: every episode starts at phase 0.
+    pub random_start_phase: bool,
 }
 
 impl Default for GaitPriorConfig {
     fn default() -> Self {
-        Self { enabled: false, gait: TripodParams::fast() }
+        Self { enabled: false, gait: TripodParams::fast(), random_start_phase: false }
     }
 }
 
@@ -47,22 +51,25 @@ impl GaitPrior {
         cfg.gait.validate().map_err(|e| EnvError::Gait(format!("gait_prior.gait: {e}")))?;
         let prior = Self { gait: TripodGait::new(spec.clone(), cfg.gait.clone()) };
         let t_end = cfg.gait.ramp_time + cfg.gait.period;
-        for k in 0..=100 {
-            prior.centre(t_end * k as f64 / 100.0)?;
+        for phase0 in [0.0, 0.5] {
+            for k in 0..=100 {
+                prior.centre(t_end * k as f64 / 100.0, phase0)?;
+            }
         }
         Ok(Some(prior))
     }
 
-    /// Joint targets of the gait at time `t` [s] since the episode started.
-    pub fn centre(&self, t: f64) -> Result<[f64; 18], EnvError> {
+    /// Joint targets of the gait at time `t` [s] since the episode started, its cycle started
+    /// at phase `phase0`.
+    pub fn centre(&self, t: f64, phase0: f64) -> Result<[f64; 18], EnvError> {
         self.gait
-            .targets(t)
+            .targets_from(t, phase0)
             .map_err(|e| EnvError::Gait(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
     }
 
-    /// Gait phase at `t` as (sin 2πφ, cos 2πφ), φ = t / period mod 1.
-    pub fn phase(&self, t: f64) -> [f64; 2] {
-        let phi = (t / self.gait.params().period).rem_euclid(1.0);
+    /// Gait phase at `t` as (sin 2πφ, cos 2πφ), φ = t / period + `phase0` mod 1.
+    pub fn phase(&self, t: f64, phase0: f64) -> [f64; 2] {
+        let phi = (t / self.gait.params().period + phase0).rem_euclid(1.0);
         let (s, c) = (std::f64::consts::TAU * phi).sin_cos();
         [s, c]
     }
@@ -79,16 +86,16 @@ mod tests {
         let cfg = GaitPriorConfig { enabled: true, ..Default::default() };
         let prior = GaitPrior::new(&spec, &cfg).expect("ok").expect("enabled");
         let gait = TripodGait::new(spec, TripodParams::fast());
-        assert_eq!(prior.centre(0.73).expect("ok"), gait.targets(0.73).expect("ok"));
+        assert_eq!(prior.centre(0.73, 0.0).expect("ok"), gait.targets(0.73).expect("ok"));
     }
 
     #[test]
     fn phase_is_periodic_unit_circle() {
         let cfg = GaitPriorConfig { enabled: true, ..Default::default() };
         let prior = GaitPrior::new(&RobotSpec::jethexa(), &cfg).expect("ok").expect("enabled");
-        let [s, c] = prior.phase(0.125);
+        let [s, c] = prior.phase(0.125, 0.0);
         assert!((s - 1.0).abs() < 1e-12 && c.abs() < 1e-12, "quarter period of 0.5 s");
-        let (a, b) = (prior.phase(0.3), prior.phase(0.8));
+        let (a, b) = (prior.phase(0.3, 0.0), prior.phase(0.8, 0.0));
         assert!((a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12);
     }
 

@@ -72,3 +72,21 @@ fn mirrored_gait_is_the_gait_half_a_period_later() {
         }
     }
 }
+
+#[test]
+fn random_start_phase_starts_either_tripod_and_is_off_by_default() {
+    let start_cos = |cfg: EnvConfig, seed: u64| -> f32 {
+        let mut env = HexapodEnv::new(cfg).expect("env");
+        let phase = env.layout().get("gait_phase").expect("phase slice").range.clone();
+        env.reset(seed).expect("reset")[phase.start + 1]
+    };
+    let fixed: Vec<f32> = (0..8).map(|s| start_cos(prior_cfg(), s)).collect();
+    assert!(fixed.iter().all(|&c| c > 0.9), "phase 0 at every start: {fixed:?}");
+    let mut cfg = prior_cfg();
+    cfg.gait_prior.random_start_phase = true;
+    let random: Vec<f32> = (0..8).map(|s| start_cos(cfg.clone(), s)).collect();
+    assert!(random.iter().all(|&c| c.abs() > 0.9), "phase 0 or ½: {random:?}");
+    let late = random.iter().filter(|&&c| c < 0.0).count();
+    assert!((1..8).contains(&late), "both tripods start in 8 episodes: {random:?}");
+    assert_eq!(random, (0..8).map(|s| start_cos(cfg.clone(), s)).collect::<Vec<_>>(), "seeded");
+}

@@ -106,11 +106,17 @@ impl TripodGait {
 
     /// Joint targets [rad] at time `t` [s] since the gait started.
     pub fn targets(&self, t: f64) -> Result<[f64; 18], IkError> {
+        self.targets_from(t, 0.0)
+    }
+
+    /// Joint targets [rad] at time `t` [s] of a gait whose cycle started at phase `phase0`
+    /// (fraction of a period; ½ lets tripod 1 lift first). The start-up ramp still runs from `t` = 0.
+    pub fn targets_from(&self, t: f64, phase0: f64) -> Result<[f64; 18], IkError> {
         let p = &self.params;
         let ramp = if p.ramp_time > 0.0 { (t / p.ramp_time).min(1.0) } else { 1.0 };
         let mut q = [0.0; 18];
         for (i, leg) in self.spec.legs.iter().enumerate() {
-            let phase = (t / p.period + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
+            let phase = (t / p.period + phase0 + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
             let (dx, dz) = foot_offset(phase, p.stride * ramp, p.step_height * ramp);
             let (s, c) = leg.rest_yaw.sin_cos();
             let target = [
