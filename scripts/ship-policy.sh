@@ -18,6 +18,8 @@ mkdir -p "$dest"
 cp "$run/$policy" "$dest/policy.safetensors.part"
 mv "$dest/policy.safetensors.part" "$dest/policy.safetensors"
 cp "$run/config.toml" "$dest/train_config.toml"
+# train_summary.json describes the whole run; this names the file that was shipped.
+printf '{\n  "run": "%s",\n  "policy_file": "%s"\n}\n' "$run" "$policy" > "$dest/shipped_from.json"
 cp "$run/summary.json" "$dest/train_summary.json" 2>/dev/null || cp "$run/checkpoint.json" "$dest/train_summary.json"
 "$bin" eval --policy "$dest" --task "$task" --episodes 20 --seed 2000000000 --json "$dest/eval.json" > /dev/null
 scripts/ship-curve.sh "$run"
