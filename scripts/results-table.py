@@ -45,7 +45,7 @@ def main(root):
                 continue
             e = json.loads(f.read_text())
             s, n = e["summary"], len(e["episodes"])
-            onset = "—" if e["task"] == "walk" and "control" not in name else cell(s, "evasion_onset_m", 2)
+            onset = "—" if task == "walk" else cell(s, "evasion_onset_m", 2)
             print(f"| {task} | {name} | {n} | {cell(s, 'mean_speed_mps')} | {cell(s, 'time_to_target_s', 2)} | "
                   f"{cell(s, 'lateral_deviation_max_m')} | {onset} | {cell(s, 'roll_std_rad')} | {cell(s, 'pitch_std_rad')} | "
                   f"{cell(s, 'vertical_std_mm', 2)} | {count(s, 'falls')} | {count(s, 'pit_entries')} | "

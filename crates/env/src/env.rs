@@ -247,8 +247,7 @@ impl HexapodEnv {
     /// Joint targets [rad] the next action is centred on: the neutral pose, or with the gait
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
-        let t = self.end_of_next_step().ok_or(EnvError::NotReset)?;
-        let phase0 = self.episode.as_ref().map_or(0.0, |ep| ep.phase0);
+        let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
         match &self.prior {
             Some(p) => p.centre(t, phase0),
             None => Ok(*self.amap.neutral()),
@@ -258,7 +257,12 @@ impl HexapodEnv {
     /// Episode time [s] at the end of the control period the next action (or the one being
     /// measured, before the step counter advances) covers; `None` outside an episode.
     fn end_of_next_step(&self) -> Option<f64> {
-        self.episode.as_ref().map(|ep| (ep.step + 1) as f64 * self.dt())
+        self.gait_clock().map(|(t, _)| t)
+    }
+
+    /// [`Self::end_of_next_step`] and the phase the episode's gait started at.
+    fn gait_clock(&self) -> Option<(f64, f64)> {
+        self.episode.as_ref().map(|ep| ((ep.step + 1) as f64 * self.dt(), ep.phase0))
     }
 
     /// The next action that commands joint targets `q` (for scripted controllers).
@@ -328,8 +332,7 @@ impl HexapodEnv {
     }
 
     fn observe(&mut self, out: &mut [f32]) {
-        let phase0 = self.episode.as_ref().map_or(0.0, |ep| ep.phase0);
-        let phase = self.prior.as_ref().zip(self.end_of_next_step()).map(|(g, t)| g.phase(t, phase0));
+        let phase = self.prior.as_ref().zip(self.gait_clock()).map(|(g, (t, phase0))| g.phase(t, phase0));
         let ep = self.episode.as_mut().expect("observe runs inside an episode");
         let sim = &self.sim;
         let idx = sim.indices();

@@ -55,8 +55,8 @@ pub trait VecEnv {
     /// Applies `actions` (`[num_envs, act_dim]`, in `[-1, 1]`) and fills `out`.
     fn step(&mut self, actions: &[f32], out: &mut StepBatch) -> Result<(), Self::Error>;
     /// The env's left–right reflection of observations and actions, if it has one (for
-    /// [`crate::ReplayConfig::mirror`]). Default: none.
-    fn mirror(&self) -> Option<crate::Mirror> {
+    /// [`crate::ReplayConfig::mirror`], which checks it). Default: none.
+    fn mirror(&self) -> Option<crate::MirrorMap> {
         None
     }
 }

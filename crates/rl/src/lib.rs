@@ -62,7 +62,7 @@ pub use bench::{bench_learner, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
-pub use mirror::{Mirror, SignedPerm};
+pub use mirror::{Mirror, MirrorMap, SignedPerm};
 pub use nets::{ActorArch, BranchConfig};
 pub use normalize::RunningNorm;
 pub use offpolicy::{

@@ -61,13 +61,30 @@ impl SignedPerm {
     }
 }
 
-/// The reflection of an environment's observations and actions.
+/// An environment's reflection as it declares it: `(index read, sign)` per output entry, for the
+/// observation and the action. Checked by [`Mirror::new`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct MirrorMap {
+    /// Observation entries.
+    pub obs: Vec<(usize, f32)>,
+    /// Action entries.
+    pub act: Vec<(usize, f32)>,
+}
+
+/// The checked reflection of an environment's observations and actions.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mirror {
     /// Observation map.
     pub obs: SignedPerm,
     /// Action map.
     pub act: SignedPerm,
+}
+
+impl Mirror {
+    /// Checks both halves of `map` (see [`SignedPerm::new`]).
+    pub fn new(map: &MirrorMap) -> Result<Self, RlError> {
+        Ok(Self { obs: SignedPerm::new(&map.obs)?, act: SignedPerm::new(&map.act)? })
+    }
 }
 
 #[cfg(test)]

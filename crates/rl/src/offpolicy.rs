@@ -156,9 +156,12 @@ impl OffPolicyTrainer {
     ) -> Result<Self, OffPolicyInitError<E::Error>> {
         let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
         let mirror = if cfg.mirror {
-            let map = env
+            let declared = env
                 .mirror()
                 .ok_or_else(|| RlError::Config("`replay.mirror`: this env has no mirror symmetry".into()))?;
+            let map = Mirror::new(&declared).map_err(|e| {
+                RlError::Config(format!("`replay.mirror`: the env's reflection is invalid: {e}"))
+            })?;
             if map.obs.len() != o || map.act.len() != a {
                 return Err(RlError::Config(format!(
                     "`replay.mirror`: the env's reflection maps {}/{} values, the env has {o}/{a}",

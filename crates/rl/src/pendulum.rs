@@ -74,10 +74,8 @@ impl VecEnv for Pendulum {
     }
 
     /// θ → −θ: `[cos θ, −sin θ, −θ̇]`, torque −u; the cost is even in all three.
-    fn mirror(&self) -> Option<crate::Mirror> {
-        let obs = crate::SignedPerm::new(&[(0, 1.0), (1, -1.0), (2, -1.0)]).ok()?;
-        let act = crate::SignedPerm::new(&[(0, -1.0)]).ok()?;
-        Some(crate::Mirror { obs, act })
+    fn mirror(&self) -> Option<crate::MirrorMap> {
+        Some(crate::MirrorMap { obs: vec![(0, 1.0), (1, -1.0), (2, -1.0)], act: vec![(0, -1.0)] })
     }
 
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), NoError> {

@@ -97,11 +97,12 @@ impl hexapod_rl::VecEnv for RlEnv {
         18
     }
 
-    fn mirror(&self) -> Option<hexapod_rl::Mirror> {
+    fn mirror(&self) -> Option<hexapod_rl::MirrorMap> {
         use hexapod_env::mirror::{joint_mirror, obs_mirror};
-        let obs = hexapod_rl::SignedPerm::new(&obs_mirror(self.inner.first().layout())).ok()?;
-        let act = hexapod_rl::SignedPerm::new(&joint_mirror()).ok()?;
-        Some(hexapod_rl::Mirror { obs, act })
+        Some(hexapod_rl::MirrorMap {
+            obs: obs_mirror(self.inner.first().layout()),
+            act: joint_mirror().to_vec(),
+        })
     }
 
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), EnvError> {

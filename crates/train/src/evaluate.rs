@@ -154,15 +154,17 @@ pub fn evaluate(
     let task = eval_task(cfg.task);
     let mut env = HexapodEnv::new(cfg)?;
     let params = MetricParams::default();
-    let mut metrics = Vec::with_capacity(episodes);
+    let (mut metrics, mut obstacles) = (Vec::with_capacity(episodes), Vec::with_capacity(episodes));
     let mut eps = Vec::with_capacity(episodes);
     for k in 0..episodes {
         let ep = run_episode(&mut env, ctrl, eval_episode_seed(seed, k))?;
-        metrics.push(episode_metrics(&ep.trace, &obstacle_of(&ep.terrain), task, &params)?);
+        let obstacle = obstacle_of(&ep.terrain);
+        metrics.push(episode_metrics(&ep.trace, &obstacle, task, &params)?);
+        obstacles.push(obstacle);
         eps.push(ep);
     }
     let mut file = EvalFile::new(task, seed, ctrl.name(), params, metrics)?;
     file.controller = Some(ctrl.name());
-    file.obstacles = eps.iter().map(|e| obstacle_of(&e.terrain)).collect();
+    file.obstacles = obstacles;
     Ok((file, eps))
 }
