@@ -260,8 +260,10 @@ impl HexapodEnv {
         self.gait_clock().map(|(t, _)| t)
     }
 
-    /// [`Self::end_of_next_step`] and the phase the episode's gait started at.
-    fn gait_clock(&self) -> Option<(f64, f64)> {
+    /// The gait prior's clock for the next action: episode time [s] at the end of the control
+    /// period it covers, and the phase the episode's gait started at (0 or ½); `None` outside an
+    /// episode. Scripted controllers that follow the prior's timing read it.
+    pub fn gait_clock(&self) -> Option<(f64, f64)> {
         self.episode.as_ref().map(|ep| ((ep.step + 1) as f64 * self.dt(), ep.phase0))
     }
 

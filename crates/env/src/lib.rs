@@ -14,6 +14,7 @@ pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
 pub mod reward;
+pub mod steering;
 pub mod task;
 pub mod vec_env;
 

@@ -90,3 +90,31 @@ fn random_start_phase_starts_either_tripod_and_is_off_by_default() {
     assert!((1..8).contains(&late), "both tripods start in 8 episodes: {random:?}");
     assert_eq!(random, (0..8).map(|s| start_cos(cfg.clone(), s)).collect::<Vec<_>>(), "seeded");
 }
+
+/// The steering probe's finding that session 4's pit configs rest on (docs/experiments.md): the
+/// coxa residual bounds the tightest turn. With 0.25 rad the robot cannot cancel the gait's coxa
+/// sweep and turns on ≥ 0.4 m; with 0.6 rad, walking one side backwards turns it on < 0.2 m, inside
+/// the ≈ 0.23 m a centred pit needs from the first cue.
+#[test]
+fn the_coxa_residual_bounds_the_tightest_turn() {
+    use hexapod_env::steering::measure_turn;
+    let cfg = |coxa_scale| EnvConfig {
+        gait_prior: GaitPriorConfig { enabled: true, ..Default::default() },
+        action: ActionConfig { coxa_scale, femur_scale: 0.15, tibia_scale: 0.15 },
+        episode_seconds: 4.0,
+        ..Default::default()
+    };
+    let tightest = |coxa_scale| {
+        [[0.0, 1.0], [-1.0, 1.0]]
+            .iter()
+            .map(|&s| {
+                let m = measure_turn(cfg(coxa_scale), 7, s, 1.5).expect("probe");
+                assert!(!m.fell && m.yaw_rate_rad_s > 0.3, "{s:?} at {coxa_scale} rad turns left: {m:?}");
+                m.radius_m.expect("turning")
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (narrow, wide) = (tightest(0.25), tightest(0.6));
+    assert!(narrow > 0.4, "0.25 rad turns on {narrow:.3} m");
+    assert!(wide < 0.2, "0.6 rad turns on {wide:.3} m");
+}

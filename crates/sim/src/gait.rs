@@ -112,12 +112,21 @@ impl TripodGait {
     /// Joint targets [rad] at time `t` [s] of a gait whose cycle started at phase `phase0`
     /// (fraction of a period; ½ lets tripod 1 lift first). The start-up ramp still runs from `t` = 0.
     pub fn targets_from(&self, t: f64, phase0: f64) -> Result<[f64; 18], IkError> {
+        self.targets_steered(t, phase0, [1.0, 1.0])
+    }
+
+    /// Joint targets [rad] of a differential-stride gait: the left legs' stride is scaled by
+    /// `stride_scale[0]`, the right legs' by `stride_scale[1]`; a negative scale walks that side
+    /// backwards (stance feet move forward), so [−1, 1] turns on the spot to the left. This is how
+    /// a wheel-less robot steers without changing its timing: what the action space must allow.
+    pub fn targets_steered(&self, t: f64, phase0: f64, stride_scale: [f64; 2]) -> Result<[f64; 18], IkError> {
         let p = &self.params;
         let ramp = if p.ramp_time > 0.0 { (t / p.ramp_time).min(1.0) } else { 1.0 };
         let mut q = [0.0; 18];
         for (i, leg) in self.spec.legs.iter().enumerate() {
             let phase = (t / p.period + phase0 + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
-            let (dx, dz) = foot_offset(phase, p.stride * ramp, p.step_height * ramp);
+            let side = if leg.hip[1] > 0.0 { stride_scale[0] } else { stride_scale[1] };
+            let (dx, dz) = foot_offset(phase, p.stride * side * ramp, p.step_height * ramp);
             let (s, c) = leg.rest_yaw.sin_cos();
             let target = [
                 leg.hip[0] + p.stance_radius * c + dx,
@@ -151,6 +160,38 @@ mod tests {
         let (a, _) = foot_offset(0.5, 0.1, 0.02);
         let (b, z) = foot_offset(0.999_999, 0.1, 0.02);
         assert!((a - b - 0.1).abs() < 1e-5 && z == 0.0);
+    }
+
+    #[test]
+    fn negative_stride_moves_the_stance_foot_forward() {
+        let (a, _) = foot_offset(0.5, -0.1, 0.02);
+        let (b, z) = foot_offset(0.999_999, -0.1, 0.02);
+        assert!((b - a - 0.1).abs() < 1e-5 && z == 0.0);
+    }
+
+    #[test]
+    fn steering_scales_each_side_and_unit_scale_is_the_plain_gait() {
+        let spec = RobotSpec::jethexa();
+        let g = TripodGait::new(spec.clone(), TripodParams::fast());
+        assert_eq!(
+            g.targets_steered(0.83, 0.5, [1.0, 1.0]).expect("ok"),
+            g.targets_from(0.83, 0.5).expect("ok")
+        );
+        let spin = g.targets_steered(0.83, 0.0, [-1.0, 1.0]).expect("reachable");
+        let stop = g.targets_steered(0.83, 0.0, [0.0, 0.0]).expect("reachable");
+        let plain = g.targets(0.83).expect("ok");
+        for (i, leg) in spec.legs.iter().enumerate() {
+            let j = 3 * i; // coxa
+            if leg.hip[1] > 0.0 {
+                let (d_spin, d_plain) = (spin[j] - stop[j], plain[j] - stop[j]);
+                assert!(
+                    d_plain.abs() > 0.05 && (d_spin + d_plain).abs() < 0.05,
+                    "left leg {i} mirrors its sweep"
+                );
+            } else {
+                assert_eq!(spin[j..j + 3], plain[j..j + 3], "right leg {i} unchanged");
+            }
+        }
     }
 
     #[test]
