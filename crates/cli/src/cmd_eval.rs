@@ -4,9 +4,11 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
+use hexapod_env::config::ActionConfig;
+use hexapod_env::gait_prior::GaitPriorConfig;
 use hexapod_env::{EnvConfig, TaskKind};
 use hexapod_rl::export::ExportedPolicy;
-use hexapod_train::evaluate::{evaluate, Controller, PolicyController, TripodController};
+use hexapod_train::evaluate::{evaluate, Controller, PolicyController, PriorController, TripodController};
 
 use crate::fsutil::write_atomic;
 
@@ -17,7 +19,7 @@ pub struct EvalArgs {
     pub policy: Option<PathBuf>,
     /// Task name.
     pub task: String,
-    /// `policy` or `tripod`.
+    /// `policy`, `tripod` or `reflex`.
     pub controller: String,
     /// Tripod preset when the controller is the gait.
     pub preset: String,
@@ -82,6 +84,17 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
                 a.episodes,
             )?
         }
+        "reflex" => {
+            // The fast tripod steered by the pit reflex, with a zero residual (the action ranges
+            // only matter for a policy's residual; these are the reflex configs').
+            let cfg = EnvConfig {
+                task,
+                gait_prior: GaitPriorConfig { enabled: true, reflex: true, ..Default::default() },
+                action: ActionConfig { coxa_scale: 0.6, femur_scale: 0.15, tibia_scale: 0.15 },
+                ..EnvConfig::default()
+            };
+            evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?
+        }
         "policy" => {
             let dir = a.policy.as_deref().context("--policy is required unless --controller tripod")?;
             let path = policy_file(dir)?;
@@ -93,7 +106,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             out.0.policy = dir.display().to_string();
             out
         }
-        other => bail!("unknown --controller `{other}` (policy or tripod)"),
+        other => bail!("unknown --controller `{other}` (policy, tripod or reflex)"),
     };
     if let Some(base) = &a.trace {
         for (k, ep) in eps.iter().enumerate() {

@@ -90,7 +90,7 @@ enum Command {
         /// walk, avoid-pit or avoid-slope.
         #[arg(long, default_value = "walk")]
         task: String,
-        /// policy or tripod.
+        /// policy, tripod (open-loop gait) or reflex (scripted pit reflex).
         #[arg(long, default_value = "policy")]
         controller: String,
         /// Tripod preset (stock or fast) for --controller tripod.

@@ -16,6 +16,7 @@ use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
 use crate::gait_prior::GaitPrior;
 use crate::obs::{write_obs, ObsLayout, Proprio};
+use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
 use crate::task::{TaskKind, HFIELD_RANGE};
 use crate::EnvError;
@@ -85,6 +86,8 @@ struct Episode {
     prev_targets: [f64; 18],
     /// Phase the gait prior's cycle started at (0 or ½).
     phase0: f64,
+    /// The pit reflex steering the prior (with `gait_prior.reflex`).
+    reflex: Option<Reflex>,
     rng: ChaCha8Rng,
 }
 
@@ -118,7 +121,7 @@ impl HexapodEnv {
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
         let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
         Ok(Self {
-            layout: ObsLayout::new(&cfg.obs, prior.is_some()),
+            layout: ObsLayout::new(&cfg.obs, prior.is_some(), prior.is_some() && cfg.gait_prior.reflex),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
             prior,
             w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
@@ -206,8 +209,9 @@ impl HexapodEnv {
             self.sim.step_control(&pose, &pose, self.substeps);
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
+        let reflex = (self.prior.is_some() && self.cfg.gait_prior.reflex).then(Reflex::default);
         self.episode =
-            Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, phase0, rng });
+            Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, phase0, reflex, rng });
         self.observe(obs);
         Ok(())
     }
@@ -248,8 +252,10 @@ impl HexapodEnv {
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
         let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
+        let steer =
+            self.episode.as_ref().and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
         match &self.prior {
-            Some(p) => p.centre(t, phase0),
+            Some(p) => p.centre_steered(t, phase0, steer),
             None => Ok(*self.amap.neutral()),
         }
     }
@@ -335,6 +341,7 @@ impl HexapodEnv {
 
     fn observe(&mut self, out: &mut [f32]) {
         let phase = self.prior.as_ref().zip(self.gait_clock()).map(|(g, (t, phase0))| g.phase(t, phase0));
+        let dt = self.dt();
         let ep = self.episode.as_mut().expect("observe runs inside an episode");
         let sim = &self.sim;
         let idx = sim.indices();
@@ -349,7 +356,18 @@ impl HexapodEnv {
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
-        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, phase, out);
+        // The reflex reads the orientation as observed (noise included): it is blind too.
+        let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS], 0);
+        if let Some(ph) = phase {
+            prior_obs[..2].copy_from_slice(&ph);
+            n = 2;
+        }
+        if let Some(r) = ep.reflex.as_mut() {
+            r.update(ep.step as f64 * dt, dt, p.orientation);
+            prior_obs[n..n + REFLEX_OBS].copy_from_slice(&r.observation());
+            n += REFLEX_OBS;
+        }
+        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, &prior_obs[..n], out);
         // A diverged state must not poison the learner: non-finite readings become 0 (the
         // episode is terminated, so the value is never bootstrapped from).
         out.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);

@@ -27,11 +27,14 @@ pub struct GaitPriorConfig {
     /// episode's seed. With it the start states are mirror-symmetric, as `replay.mirror`
     /// assumes (see `crate::mirror`). Default false: every episode starts at phase 0.
     pub random_start_phase: bool,
+    /// Steer the gait with the blind pit reflex of `crate::reflex` (walk back, turn away, skirt
+    /// when the torso tilts), and observe its state (a 6-wide `reflex` slice). Default false.
+    pub reflex: bool,
 }
 
 impl Default for GaitPriorConfig {
     fn default() -> Self {
-        Self { enabled: false, gait: TripodParams::fast(), random_start_phase: false }
+        Self { enabled: false, gait: TripodParams::fast(), random_start_phase: false, reflex: false }
     }
 }
 
@@ -46,6 +49,11 @@ impl GaitPrior {
     /// every target of one cycle is reachable, so a bad gait fails at construction.
     pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, EnvError> {
         if !cfg.enabled {
+            if cfg.reflex {
+                return Err(EnvError::Gait(
+                    "gait_prior.reflex = true needs gait_prior.enabled = true".into(),
+                ));
+            }
             return Ok(None);
         }
         cfg.gait.validate().map_err(|e| EnvError::Gait(format!("gait_prior.gait: {e}")))?;
@@ -62,8 +70,14 @@ impl GaitPrior {
     /// Joint targets of the gait at time `t` [s] since the episode started, its cycle started
     /// at phase `phase0`.
     pub fn centre(&self, t: f64, phase0: f64) -> Result<[f64; 18], EnvError> {
+        self.centre_steered(t, phase0, [1.0, 1.0])
+    }
+
+    /// [`Self::centre`] with the left and right strides scaled by `stride_scale` (the reflex's
+    /// steering; [`TripodGait::targets_steered`]).
+    pub fn centre_steered(&self, t: f64, phase0: f64, stride_scale: [f64; 2]) -> Result<[f64; 18], EnvError> {
         self.gait
-            .targets_from(t, phase0)
+            .targets_steered(t, phase0, stride_scale)
             .map_err(|e| EnvError::Gait(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
     }
 

@@ -13,6 +13,7 @@ mod env;
 pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
+pub mod reflex;
 pub mod reward;
 pub mod steering;
 pub mod task;

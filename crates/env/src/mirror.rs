@@ -40,6 +40,8 @@ pub fn obs_mirror(layout: &ObsLayout) -> Vec<(usize, f32)> {
             "ang_vel" => vec![(0, -1.0), (1, 1.0), (2, -1.0)],
             "joint_pos" | "joint_vel" | "prev_action" => joint_mirror().to_vec(),
             "gait_phase" => vec![(0, -1.0), (1, -1.0)],
+            // The mode is symmetric; the detour's side and the heading error change sign.
+            "reflex" => vec![(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, -1.0), (5, -1.0)],
             _ => (0..s.range.len()).map(|i| (i, 1.0)).collect(),
         };
         debug_assert_eq!(signs.len(), s.range.len(), "slice {}", s.name);
@@ -56,7 +58,7 @@ mod tests {
     #[test]
     fn every_slice_of_the_widest_layout_is_a_signed_involution() {
         let cfg = ObsConfig { paper_position: true, prev_action: true, command: true, ..Default::default() };
-        let layout = ObsLayout::new(&cfg, true);
+        let layout = ObsLayout::new(&cfg, true, true);
         let m = obs_mirror(&layout);
         assert_eq!(m.len(), layout.dim);
         for (i, &(s, g)) in m.iter().enumerate() {

@@ -10,6 +10,7 @@
 //! | `prev_action` | 18 | previous action (optional) | [−1, 1] |
 //! | `command` | 1 | target speed v_tar (optional) | m/s |
 //! | `gait_phase` | 2 | (sin 2πφ, cos 2πφ) of the gait prior's phase (only with the prior) | – |
+//! | `reflex` | 6 | the pit reflex's mode (one-hot: walk, back, turn, skirt), side (±1, 0), heading error (only with `gait_prior.reflex`) | –, rad |
 //!
 //! With `paper_position` a `position` slice (3, world x/y/z in metres) comes first, as in the
 //! paper's public code. Without it nothing in the observation depends on where the robot is.
@@ -41,8 +42,8 @@ pub struct ObsLayout {
 }
 
 impl ObsLayout {
-    /// Layout for `cfg`; `gait_phase` adds the gait prior's phase.
-    pub fn new(cfg: &ObsConfig, gait_phase: bool) -> Self {
+    /// Layout for `cfg`; `gait_phase` adds the gait prior's phase, `reflex` the reflex's state.
+    pub fn new(cfg: &ObsConfig, gait_phase: bool, reflex: bool) -> Self {
         let mut parts: Vec<(&'static str, usize, &'static str)> = Vec::new();
         if cfg.paper_position {
             parts.push(("position", 3, "torso"));
@@ -57,6 +58,9 @@ impl ObsLayout {
         }
         if gait_phase {
             parts.push(("gait_phase", 2, "legs"));
+        }
+        if reflex {
+            parts.push(("reflex", crate::reflex::REFLEX_OBS, "torso"));
         }
         let mut slices = Vec::new();
         let mut at = 0;
@@ -95,14 +99,15 @@ pub struct Proprio {
     pub joint_vel: [f64; 18],
 }
 
-/// Write the observation of `p` into `out` (length `layout.dim`).
+/// Write the observation of `p` into `out` (length `layout.dim`); `prior` is what the gait
+/// prior observes (its phase, then the reflex's state), empty without it.
 pub fn write_obs(
     cfg: &ObsConfig,
     layout: &ObsLayout,
     p: &Proprio,
     prev_action: &[f32],
     v_target: f64,
-    gait_phase: Option<[f64; 2]>,
+    prior: &[f64],
     out: &mut [f32],
 ) {
     let mut at = 0;
@@ -126,9 +131,7 @@ pub fn write_obs(
     if cfg.command {
         put(&mut std::iter::once(v_target));
     }
-    if let Some(ph) = gait_phase {
-        put(&mut ph.iter().copied());
-    }
+    put(&mut prior.iter().copied());
     debug_assert_eq!(at, layout.dim);
 }
 
@@ -138,7 +141,7 @@ mod tests {
 
     #[test]
     fn default_layout_is_46_wide_without_position() {
-        let l = ObsLayout::new(&ObsConfig::default(), false);
+        let l = ObsLayout::new(&ObsConfig::default(), false, false);
         assert_eq!(l.dim, 46);
         assert!(l.get("position").is_none());
         assert_eq!(l.group("torso"), vec![0..4, 4..7, 7..10]);
@@ -148,7 +151,7 @@ mod tests {
     #[test]
     fn optional_slices_extend_the_layout() {
         let cfg = ObsConfig { prev_action: true, command: true, paper_position: true, ..Default::default() };
-        let l = ObsLayout::new(&cfg, true);
+        let l = ObsLayout::new(&cfg, true, false);
         assert_eq!(l.dim, 3 + 46 + 18 + 1 + 2);
         assert_eq!(l.get("position").map(|s| s.range.clone()), Some(0..3));
         assert_eq!(l.get("gait_phase").map(|s| s.group), Some("legs"));

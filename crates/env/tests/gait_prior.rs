@@ -118,3 +118,38 @@ fn the_coxa_residual_bounds_the_tightest_turn() {
     assert!(narrow > 0.4, "0.25 rad turns on {narrow:.3} m");
     assert!(wide < 0.2, "0.6 rad turns on {wide:.3} m");
 }
+
+/// The pit reflex notices the pit through the body: with a zero residual, the observed reflex
+/// state leaves "walk" within 3 s in every `avoid-pit` episode (the pits stand 1.1–1.6 m ahead)
+/// and not within 3 s on the same seeds' bare perlin ground. It is not perfect: on seed 1 a foot
+/// is over the rim 3 steps before it triggers, and on seed 4's bare ground it triggers at 4.6 s.
+#[test]
+fn the_reflex_triggers_on_the_pit_and_not_on_bare_ground() {
+    let first_trigger = |task, seed| {
+        let cfg = EnvConfig {
+            task,
+            gait_prior: GaitPriorConfig { enabled: true, reflex: true, ..Default::default() },
+            episode_seconds: 3.0,
+            ..Default::default()
+        };
+        let mut env = HexapodEnv::new(cfg).expect("env");
+        let walk = env.layout().get("reflex").expect("reflex slice").range.start;
+        let obs = env.reset(seed).expect("reset");
+        assert_eq!(obs[walk], 1.0, "seed {seed}: starts walking");
+        for k in 0..env.max_steps() {
+            let s = env.step(&[0.0; 18]).expect("step");
+            if s.obs[walk] != 1.0 {
+                return Some(k);
+            }
+            if s.terminated {
+                break;
+            }
+        }
+        None
+    };
+    for seed in 1..=4u64 {
+        assert!(first_trigger(hexapod_env::TaskKind::AvoidPit, seed).is_some(), "seed {seed}: pit not felt");
+        let bare = first_trigger(hexapod_env::TaskKind::Walk, seed);
+        assert!(bare.is_none(), "seed {seed}: triggered on bare ground at step {bare:?}");
+    }
+}

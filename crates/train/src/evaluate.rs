@@ -62,6 +62,27 @@ impl Controller for TripodController {
     }
 }
 
+/// The gait prior alone: a zero residual, so the env's prior (with `gait_prior.reflex`, the pit
+/// reflex) drives the robot. The scripted baseline of the prior the policies learn around.
+pub struct PriorController {
+    /// Name for reports.
+    pub name: String,
+}
+
+impl Controller for PriorController {
+    fn name(&self) -> String {
+        self.name.clone()
+    }
+
+    fn act(&mut self, env: &HexapodEnv, _obs: &[f32], _t: f64, out: &mut [f32]) -> Result<(), TrainError> {
+        if env.config().gait_prior.enabled {
+            out.fill(0.0);
+            return Ok(());
+        }
+        Err(TrainError::Controller("the prior controller needs an env with gait_prior.enabled".into()))
+    }
+}
+
 /// The evaluator's view of a generated terrain's obstacle.
 pub fn obstacle_of(t: &Terrain) -> Obstacle {
     match &t.obstacle {
