@@ -38,7 +38,8 @@ def main(root):
     controls = pathlib.Path(root).parent / "controls"
     for task in ["walk", "avoid-pit", "avoid-slope"]:
         rows = [(pathlib.Path(root) / f"{task}_{c}" / "eval.json", n) for c, n in
-                [("policy", "SAC (shipped)"), ("tripod", "tripod gait (fast)")]]
+                [("policy", "SAC (shipped)"), ("tripod", "tripod gait (fast)"),
+                 ("reflex", "pit reflex (scripted)")]]
         rows.insert(1, (controls / f"{task}_policy_on_walk" / "eval.json", "SAC (shipped), no obstacle (control)"))
         for f, name in rows:
             if not f.is_file():

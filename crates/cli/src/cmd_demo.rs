@@ -1,5 +1,6 @@
 //! `hexapod demo`: the first thing a new user runs. Evaluates the shipped policies
-//! (`policies/<task>/`) and the tripod-gait baseline on the three tasks, on held-out terrain
+//! (`policies/<task>/`) and two scripted baselines (the open-loop tripod gait, and the same gait
+//! steered by the blind pit reflex) on the three tasks, on held-out terrain
 //! seeds, and writes the report with the shipped training curves (`policies/curves/`). Each avoid
 //! policy is also run on obstacle-free perlin ground (`<out>/controls/`), the check that its
 //! detour answers the obstacle.
@@ -72,7 +73,9 @@ pub fn run(d: DemoArgs) -> Result<()> {
         } else {
             println!("{task:28} no shipped policy in {}", policy_dir.display());
         }
+        let reflex = EvalArgs { controller: "reflex".into(), ..base.clone() };
         eval_into(&runs.join(format!("{task}_tripod")), base, &format!("tripod on {task}"))?;
+        eval_into(&runs.join(format!("{task}_reflex")), reflex, &format!("pit reflex on {task}"))?;
     }
     let curves = d.policies.join("curves");
     if curves.is_dir() {
