@@ -4,7 +4,6 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
-use hexapod_env::config::ActionConfig;
 use hexapod_env::gait_prior::GaitPriorConfig;
 use hexapod_env::{EnvConfig, TaskKind};
 use hexapod_rl::export::ExportedPolicy;
@@ -85,12 +84,11 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             )?
         }
         "reflex" => {
-            // The fast tripod steered by the pit reflex, with a zero residual (the action ranges
-            // only matter for a policy's residual; these are the reflex configs').
+            // The fast tripod steered by the pit reflex, with a zero residual (so the action
+            // ranges do not matter).
             let cfg = EnvConfig {
                 task,
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, ..Default::default() },
-                action: ActionConfig { coxa_scale: 0.6, femur_scale: 0.15, tibia_scale: 0.15 },
                 ..EnvConfig::default()
             };
             evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?

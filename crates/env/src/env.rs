@@ -9,13 +9,12 @@ use hexapod_sim::Sim;
 use hexapod_terrain::{Terrain, TerrainSpec};
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, StandardNormal};
 use serde::Serialize;
 
 use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
 use crate::gait_prior::GaitPrior;
-use crate::obs::{write_obs, ObsLayout, Proprio};
+use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
 use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
 use crate::task::{TaskKind, HFIELD_RANGE};
@@ -238,7 +237,7 @@ impl HexapodEnv {
         let prev_targets = ep.prev_targets;
         self.sim.step_control(&prev_targets, &targets, self.substeps);
         let (info, reward) = self.measure(action);
-        let terminated = info.fell || info.diverged || (self.cfg.termination.pit_entry && info.in_pit);
+        let terminated = self.ends_episode(info.fell, info.in_pit, info.diverged);
         let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
         ep.step += 1;
         ep.prev_targets = targets;
@@ -278,22 +277,25 @@ impl HexapodEnv {
         Ok(self.amap.action_about(&self.action_centre()?, q))
     }
 
-    fn measure(&self, action: &[f32]) -> (StepInfo, f64) {
-        let ep = self.episode.as_ref().expect("measure runs inside an episode");
+    /// Whether a step with these outcomes ends the episode as terminated.
+    fn ends_episode(&self, fell: bool, in_pit: bool, diverged: bool) -> bool {
+        fell || diverged || (self.cfg.termination.pit_entry && in_pit)
+    }
+
+    /// Every reward term of the state just reached, after `action`.
+    fn reward_terms(&self, action: &[f32], terminated: bool) -> crate::reward::RewardTerms {
+        let ep = self.episode.as_ref().expect("reward runs inside an episode");
         let sim = &self.sim;
-        let (pos, quat) = (sim.torso_pos(), sim.torso_quat());
+        let quat = sim.torso_quat();
         let angles = rpy(quat);
         let qvel = sim.data().qvel();
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let (s, c) = ep.yaw0.sin_cos();
-        let forward = c * vx + s * vy;
-        let lateral = -s * vx + c * vy;
         let v = match self.cfg.velocity {
-            VelocityMode::Forward => forward,
+            VelocityMode::Forward => c * vx + s * vy,
             VelocityMode::Horizontal => vx.hypot(vy),
         };
         let joint_vel = sim.joint_velocities();
-        let torque = &sim.data().actuator_force()[..18];
         let x = RewardInputs {
             v,
             v_target: self.cfg.v_target,
@@ -301,13 +303,24 @@ impl HexapodEnv {
             roll: angles[0],
             pitch: angles[1],
             vz,
-            v_lat: lateral,
+            v_lat: -s * vx + c * vy,
             action,
             prev_action: &ep.prev_action,
-            torque,
+            torque: &sim.data().actuator_force()[..18],
             qvel: &joint_vel,
+            terminated,
         };
-        let terms = compute(&self.cfg.reward, self.w_obstacle, &x);
+        compute(&self.cfg.reward, self.w_obstacle, &x)
+    }
+
+    fn measure(&self, action: &[f32]) -> (StepInfo, f64) {
+        let ep = self.episode.as_ref().expect("measure runs inside an episode");
+        let sim = &self.sim;
+        let (pos, quat) = (sim.torso_pos(), sim.torso_quat());
+        let angles = rpy(quat);
+        let qvel = sim.data().qvel();
+        let (s, c) = ep.yaw0.sin_cos();
+        let forward = c * qvel[0] + s * qvel[1];
         let ground_z = self.terrain.heightmap.height_at_mujoco(pos[0], pos[1]);
         let t = &self.cfg.termination;
         let fell = pos[2] - ground_z < t.min_height
@@ -322,6 +335,8 @@ impl HexapodEnv {
         }
         let inside = |x: f64, y: f64| self.terrain.inside_pit(x, y);
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
+        let diverged = sim.diverged();
+        let terms = self.reward_terms(action, self.ends_episode(fell, in_pit, diverged));
         let info = StepInfo {
             terms,
             t: self.end_of_next_step().expect("measure runs inside an episode"),
@@ -334,7 +349,7 @@ impl HexapodEnv {
             joints: sim.joint_angles(),
             fell,
             in_pit,
-            diverged: sim.diverged(),
+            diverged,
         };
         (info, terms.total)
     }
@@ -371,25 +386,5 @@ impl HexapodEnv {
         // A diverged state must not poison the learner: non-finite readings become 0 (the
         // episode is terminated, so the value is never bootstrapped from).
         out.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);
-    }
-}
-
-fn add_noise(n: &crate::config::NoiseConfig, p: &mut Proprio, rng: &mut ChaCha8Rng) {
-    let mut jitter = |vals: &mut [f64], std: f64| {
-        if std > 0.0 {
-            for v in vals.iter_mut() {
-                let z: f64 = StandardNormal.sample(rng);
-                *v += std * z;
-            }
-        }
-    };
-    jitter(&mut p.orientation, n.orientation);
-    jitter(&mut p.lin_vel, n.lin_vel);
-    jitter(&mut p.ang_vel, n.ang_vel);
-    jitter(&mut p.joint_pos, n.joint_pos);
-    jitter(&mut p.joint_vel, n.joint_vel);
-    if n.orientation > 0.0 {
-        let norm = p.orientation.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
-        p.orientation.iter_mut().for_each(|v| *v /= norm);
     }
 }

@@ -19,7 +19,9 @@
 
 use std::ops::Range;
 
-use crate::config::ObsConfig;
+use rand_distr::{Distribution, StandardNormal};
+
+use crate::config::{NoiseConfig, ObsConfig};
 
 /// One named slice of the observation.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -133,6 +135,27 @@ pub fn write_obs(
     }
     put(&mut prior.iter().copied());
     debug_assert_eq!(at, layout.dim);
+}
+
+/// Add the configured Gaussian sensor noise to `p` (the orientation is renormalised).
+pub fn add_noise(n: &NoiseConfig, p: &mut Proprio, rng: &mut rand_chacha::ChaCha8Rng) {
+    let mut jitter = |vals: &mut [f64], std: f64| {
+        if std > 0.0 {
+            for v in vals.iter_mut() {
+                let z: f64 = StandardNormal.sample(rng);
+                *v += std * z;
+            }
+        }
+    };
+    jitter(&mut p.orientation, n.orientation);
+    jitter(&mut p.lin_vel, n.lin_vel);
+    jitter(&mut p.ang_vel, n.ang_vel);
+    jitter(&mut p.joint_pos, n.joint_pos);
+    jitter(&mut p.joint_vel, n.joint_vel);
+    if n.orientation > 0.0 {
+        let norm = p.orientation.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-12);
+        p.orientation.iter_mut().for_each(|v| *v /= norm);
+    }
 }
 
 #[cfg(test)]

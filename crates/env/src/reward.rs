@@ -8,8 +8,9 @@
 //! - obstacle, eq. 17: r_e = (4·pitch)² + (3·roll)²
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
-//! Extra shaping terms (action rate, mechanical power, vertical and lateral velocity) exist for
-//! experiments; their weights default to zero, so the default reward is the paper's.
+//! Extra shaping terms (action rate, mechanical power, vertical and lateral velocity, a one-off
+//! termination penalty) exist for experiments; their weights default to zero, so the default
+//! reward is the paper's.
 
 use serde::{Deserialize, Serialize};
 
@@ -35,6 +36,10 @@ pub struct RewardWeights {
     /// Eq. 15 rewards only the forward component and eq. 16 only the yaw, so nothing in the
     /// paper's reward stops the robot from crabbing sideways (lateral drift is a walk target).
     pub lateral_velocity: f64,
+    /// Penalty on the step that ends the episode as terminated (fall, pit entry, divergence)
+    /// [per episode]. Default 0 (the paper). Without it a terminal state is worth 0, so a detour
+    /// whose steps score below 0 (no forward speed, a heading penalty) is worse than falling in.
+    pub termination: f64,
 }
 
 impl Default for RewardWeights {
@@ -47,6 +52,7 @@ impl Default for RewardWeights {
             power: 0.0,
             vertical_velocity: 0.0,
             lateral_velocity: 0.0,
+            termination: 0.0,
         }
     }
 }
@@ -97,6 +103,11 @@ pub fn lateral_velocity_penalty(v_lat: f64) -> f64 {
     v_lat * v_lat
 }
 
+/// Termination penalty: 1 on the step that ends the episode as terminated, else 0.
+pub fn termination_penalty(terminated: bool) -> f64 {
+    f64::from(u8::from(terminated))
+}
+
 /// The measurements the reward is computed from (one control step).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RewardInputs<'a> {
@@ -122,6 +133,8 @@ pub struct RewardInputs<'a> {
     pub torque: &'a [f64],
     /// Joint velocities [rad/s].
     pub qvel: &'a [f64],
+    /// This step ends the episode as terminated.
+    pub terminated: bool,
 }
 
 /// Every term, raw and weighted, and the total (= sum of the weighted terms).
@@ -141,6 +154,8 @@ pub struct RewardTerms {
     pub vertical_velocity_raw: f64,
     /// v_lat² [m²/s²].
     pub lateral_velocity_raw: f64,
+    /// 1 on the terminating step.
+    pub termination_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -155,13 +170,15 @@ pub struct RewardTerms {
     pub vertical_velocity: f64,
     /// −w·v_lat².
     pub lateral_velocity: f64,
+    /// −w·[terminated].
+    pub termination: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 7;
+    pub const N: usize = 8;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -173,6 +190,7 @@ impl RewardTerms {
             ("power", self.power),
             ("vertical_velocity", self.vertical_velocity),
             ("lateral_velocity", self.lateral_velocity),
+            ("termination", self.termination),
         ]
     }
 }
@@ -188,6 +206,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         power_raw: power_penalty(x.torque, x.qvel),
         vertical_velocity_raw: vertical_velocity_penalty(x.vz),
         lateral_velocity_raw: lateral_velocity_penalty(x.v_lat),
+        termination_raw: termination_penalty(x.terminated),
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -198,8 +217,9 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.power = -w.power * t.power_raw;
     t.vertical_velocity = -w.vertical_velocity * t.vertical_velocity_raw;
     t.lateral_velocity = -w.lateral_velocity * t.lateral_velocity_raw;
+    t.termination = -w.termination * t.termination_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
-    t.total = paper + t.action_rate + t.power + t.vertical_velocity + t.lateral_velocity;
+    t.total = paper + t.action_rate + t.power + t.vertical_velocity + t.lateral_velocity + t.termination;
     t
 }
 
@@ -241,6 +261,7 @@ mod tests {
         assert!((power_penalty(&[2.0, -1.0], &[1.0, 3.0]) - 5.0).abs() < 1e-12);
         assert_eq!(vertical_velocity_penalty(-0.3), 0.09);
         assert_eq!(lateral_velocity_penalty(0.5), 0.25);
+        assert_eq!((termination_penalty(true), termination_penalty(false)), (1.0, 0.0));
     }
 
     #[test]
@@ -252,6 +273,7 @@ mod tests {
             power: 0.01,
             vertical_velocity: 2.0,
             lateral_velocity: 1.5,
+            termination: 50.0,
             ..Default::default()
         };
         for _ in 0..1000 {
@@ -271,6 +293,7 @@ mod tests {
                 prev_action: &p,
                 torque: &tq,
                 qvel: &qv,
+                terminated: rng.gen_bool(0.1),
             };
             let t = compute(&w, rng.gen_range(0.0..2.0), &x);
             let sum: f64 = t.named().iter().map(|(_, v)| v).sum();
