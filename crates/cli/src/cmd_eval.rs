@@ -94,7 +94,8 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?
         }
         "policy" => {
-            let dir = a.policy.as_deref().context("--policy is required unless --controller tripod")?;
+            let dir =
+                a.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
             let path = policy_file(dir)?;
             let mut policy = ExportedPolicy::load(&path)?;
             let cfg = EnvConfig { task, ..env_config_of(&policy, &path)? };

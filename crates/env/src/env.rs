@@ -259,14 +259,8 @@ impl HexapodEnv {
         }
     }
 
-    /// Episode time [s] at the end of the control period the next action (or the one being
-    /// measured, before the step counter advances) covers; `None` outside an episode.
-    fn end_of_next_step(&self) -> Option<f64> {
-        self.gait_clock().map(|(t, _)| t)
-    }
-
     /// The gait prior's clock for the next action: episode time [s] at the end of the control
-    /// period it covers, and the phase the episode's gait started at (0 or ½); `None` outside an
+    /// period it covers (or the one being measured, before the step counter advances), and the phase the episode's gait started at (0 or ½); `None` outside an
     /// episode. Scripted controllers that follow the prior's timing read it.
     pub fn gait_clock(&self) -> Option<(f64, f64)> {
         self.episode.as_ref().map(|ep| ((ep.step + 1) as f64 * self.dt(), ep.phase0))
@@ -282,12 +276,17 @@ impl HexapodEnv {
         fell || diverged || (self.cfg.termination.pit_entry && in_pit)
     }
 
-    /// Every reward term of the state just reached, after `action`.
-    fn reward_terms(&self, action: &[f32], terminated: bool) -> crate::reward::RewardTerms {
+    /// Every reward term of the state just reached (torso `quat`, its roll/pitch/yaw `angles`),
+    /// after `action`.
+    fn reward_terms(
+        &self,
+        action: &[f32],
+        quat: [f64; 4],
+        angles: [f64; 3],
+        terminated: bool,
+    ) -> RewardTerms {
         let ep = self.episode.as_ref().expect("reward runs inside an episode");
         let sim = &self.sim;
-        let quat = sim.torso_quat();
-        let angles = rpy(quat);
         let qvel = sim.data().qvel();
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let (s, c) = ep.yaw0.sin_cos();
@@ -336,10 +335,10 @@ impl HexapodEnv {
         let inside = |x: f64, y: f64| self.terrain.inside_pit(x, y);
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let diverged = sim.diverged();
-        let terms = self.reward_terms(action, self.ends_episode(fell, in_pit, diverged));
+        let terms = self.reward_terms(action, quat, angles, self.ends_episode(fell, in_pit, diverged));
         let info = StepInfo {
             terms,
-            t: self.end_of_next_step().expect("measure runs inside an episode"),
+            t: self.gait_clock().expect("measure runs inside an episode").0,
             forward_speed: forward,
             pos,
             rpy: angles,

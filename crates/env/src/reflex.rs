@@ -56,19 +56,26 @@ pub struct Reflex {
     /// +1: the detour goes left, −1: right, 0: not chosen yet (fixed at the first trigger).
     side: f64,
     yaw: f64,
-    scale: [f64; 2],
 }
 
 impl Default for Reflex {
     fn default() -> Self {
-        Self { mode: Mode::Walk, filtered: [0.0; 2], heading: 0.0, side: 0.0, yaw: 0.0, scale: [1.0, 1.0] }
+        Self { mode: Mode::Walk, filtered: [0.0; 2], heading: 0.0, side: 0.0, yaw: 0.0 }
     }
 }
 
 impl Reflex {
     /// Stride scales (left, right) for the next control period.
     pub fn stride_scale(&self) -> [f64; 2] {
-        self.scale
+        let err = wrap_angle(self.heading - self.yaw);
+        match self.mode {
+            Mode::Back { .. } => [-1.0, -1.0],
+            Mode::Turn => [-err.signum(), err.signum()],
+            Mode::Walk | Mode::Skirt { .. } => {
+                let u = (HEADING_GAIN * err).clamp(-0.5, 0.5);
+                [(1.0 - 2.0 * u).min(1.0), (1.0 + 2.0 * u).min(1.0)]
+            }
+        }
     }
 
     /// The observed state: mode one-hot, side, heading error [rad].
@@ -94,7 +101,6 @@ impl Reflex {
         self.filtered[1] += k * (pitch - self.filtered[1]);
         self.yaw = yaw;
         self.react(t);
-        self.scale = self.stride();
     }
 
     /// Mode changes on a tilt: positive pitch is nose-down, positive roll lowers the right side.
@@ -123,18 +129,6 @@ impl Reflex {
                 self.mode = Mode::Walk;
             }
             _ => {}
-        }
-    }
-
-    fn stride(&self) -> [f64; 2] {
-        let err = wrap_angle(self.heading - self.yaw);
-        match self.mode {
-            Mode::Back { .. } => [-1.0, -1.0],
-            Mode::Turn => [-err.signum(), err.signum()],
-            Mode::Walk | Mode::Skirt { .. } => {
-                let u = (HEADING_GAIN * err).clamp(-0.5, 0.5);
-                [(1.0 - 2.0 * u).min(1.0), (1.0 + 2.0 * u).min(1.0)]
-            }
         }
     }
 }
