@@ -3,8 +3,9 @@
 //! It reads only the IMU's orientation (relative to the start heading, as observed). It walks
 //! straight, holding the start heading by differential stride; when the low-passed torso pitches
 //! nose-down or rolls past a threshold — as when the front feet step down a pit's approach ring —
-//! it walks backwards for a moment, turns on the spot away from the lower side, walks along the
-//! turned heading (turning further away while the body still tilts), then steers back. Its output
+//! it walks backwards until the body is level again (off the approach slope: turning on it slid the
+//! robot into the pit), turns on the spot away from the lower side, walks along the turned heading
+//! (turning further away while the body still tilts), then steers back. Its output
 //! is the pair of stride scales of [`hexapod_sim::gait::TripodGait::targets_steered`], so the
 //! policy's residual is centred on a gait that already detours.
 //!
@@ -15,25 +16,52 @@
 
 use hexapod_sim::attitude::{rpy, wrap_angle};
 
-// Hand-set constants, not config: changing them changes the MDP.
-/// Low-passed nose-down pitch that triggers the reflex [rad].
-const PITCH_TRIGGER: f64 = 0.07;
-/// Low-passed |roll| that triggers the reflex [rad].
-const ROLL_TRIGGER: f64 = 0.08;
-/// Time constant of the attitude low-pass [s].
-const FILTER_S: f64 = 0.06;
-/// Time spent walking backwards after a trigger [s].
-const BACK_S: f64 = 0.5;
-/// Heading of the turn away, relative to the start heading [rad].
-const TURN_RAD: f64 = 1.4;
-/// Heading while a tilt persists during the detour [rad].
-const MAX_HEADING: f64 = 1.6;
-/// Time spent walking along the turned heading after the last tilt [s].
-const SKIRT_S: f64 = 2.0;
-/// Turn command per rad of heading error [1/rad].
-const HEADING_GAIN: f64 = 1.5;
-/// Heading error below which the turn on the spot ends [rad].
-const TURN_DONE: f64 = 0.15;
+/// The reflex's hand-set constants, not config: changing them changes the MDP.
+#[derive(Debug, Clone, Copy)]
+struct Params {
+    /// Low-passed nose-down pitch that triggers the reflex [rad].
+    pitch_trigger: f64,
+    /// Low-passed |roll| that triggers the reflex [rad].
+    roll_trigger: f64,
+    /// Time constant of the attitude low-pass [s].
+    filter_s: f64,
+    /// Shortest time spent walking backwards after a trigger [s].
+    back_s: f64,
+    /// Tilt below which the body counts as level again, ending the walk backwards [rad].
+    level: f64,
+    /// Time the body must stay level before the walk backwards ends [s].
+    level_s: f64,
+    /// Longest time spent walking backwards [s].
+    back_max_s: f64,
+    /// Heading of the turn away, relative to the start heading [rad].
+    turn_rad: f64,
+    /// Heading while a tilt persists during the detour [rad].
+    max_heading: f64,
+    /// Time spent walking along the turned heading after the last tilt [s].
+    skirt_s: f64,
+    /// Turn command per rad of heading error [1/rad].
+    heading_gain: f64,
+    /// Heading error below which the turn on the spot ends [rad].
+    turn_done: f64,
+    /// Largest steering command: 0.5 stops the inner side, 1 turns on the spot.
+    steer_max: f64,
+}
+
+const PARAMS: Params = Params {
+    pitch_trigger: 0.07,
+    roll_trigger: 0.08,
+    filter_s: 0.06,
+    back_s: 0.5,
+    level: 0.04,
+    level_s: 0.3,
+    back_max_s: 2.5,
+    turn_rad: 1.4,
+    max_heading: 1.6,
+    skirt_s: 2.0,
+    heading_gain: 1.5,
+    turn_done: 0.15,
+    steer_max: 1.0,
+};
 
 /// Width of the reflex's observation: mode one-hot (walk, back, turn, skirt), side, heading error.
 pub const REFLEX_OBS: usize = 6;
@@ -41,7 +69,7 @@ pub const REFLEX_OBS: usize = 6;
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Mode {
     Walk,
-    Back { until: f64 },
+    Back { start: f64, until: f64 },
     Turn,
     Skirt { until: f64 },
 }
@@ -67,13 +95,14 @@ impl Default for Reflex {
 impl Reflex {
     /// Stride scales (left, right) for the next control period.
     pub fn stride_scale(&self) -> [f64; 2] {
+        let p = PARAMS;
         let err = wrap_angle(self.heading - self.yaw);
         match self.mode {
             Mode::Back { .. } => [-1.0, -1.0],
             Mode::Turn => [-err.signum(), err.signum()],
             Mode::Walk | Mode::Skirt { .. } => {
-                let u = (HEADING_GAIN * err).clamp(-0.5, 0.5);
-                [(1.0 - 2.0 * u).min(1.0), (1.0 + 2.0 * u).min(1.0)]
+                let u = (p.heading_gain * err).clamp(-p.steer_max, p.steer_max);
+                [(1.0 - 2.0 * u).clamp(-1.0, 1.0), (1.0 + 2.0 * u).clamp(-1.0, 1.0)]
             }
         }
     }
@@ -95,8 +124,9 @@ impl Reflex {
     /// Read the orientation `quat` (w, x, y, z; relative to the start heading) at episode time
     /// `t` [s], `dt` [s] after the previous reading, and decide the next stride scales.
     pub fn update(&mut self, t: f64, dt: f64, quat: [f64; 4]) {
+        let p = PARAMS;
         let [roll, pitch, yaw] = rpy(quat);
-        let k = (dt / FILTER_S).min(1.0);
+        let k = (dt / p.filter_s).min(1.0);
         self.filtered[0] += k * (roll - self.filtered[0]);
         self.filtered[1] += k * (pitch - self.filtered[1]);
         self.yaw = yaw;
@@ -105,24 +135,35 @@ impl Reflex {
 
     /// Mode changes on a tilt: positive pitch is nose-down, positive roll lowers the right side.
     fn react(&mut self, t: f64) {
+        let p = PARAMS;
         let [roll, pitch] = self.filtered;
-        let tilted = pitch > PITCH_TRIGGER || roll.abs() > ROLL_TRIGGER;
+        let tilted = pitch > p.pitch_trigger || roll.abs() > p.roll_trigger;
         match self.mode {
             Mode::Walk if tilted => {
                 if self.side == 0.0 {
                     self.side = if roll >= 0.0 { 1.0 } else { -1.0 };
                 }
-                self.heading = self.side * TURN_RAD;
-                self.mode = Mode::Back { until: t + BACK_S };
+                self.heading = self.side * p.turn_rad;
+                self.mode = Mode::Back { start: t, until: t + p.back_s };
             }
             // Already turned: the ring is beside the robot, so turn further away and keep going.
             Mode::Skirt { .. } if tilted => {
-                self.heading = self.side * MAX_HEADING;
-                self.mode = Mode::Skirt { until: t + SKIRT_S };
+                self.heading = self.side * p.max_heading;
+                self.mode = Mode::Skirt { until: t + p.skirt_s };
             }
-            Mode::Back { until } if t >= until => self.mode = Mode::Turn,
-            Mode::Turn if wrap_angle(self.heading - self.yaw).abs() < TURN_DONE => {
-                self.mode = Mode::Skirt { until: t + SKIRT_S };
+            // Back off until the body has been level for a while: the turn and the skirt need
+            // level ground, on the approach slope the feet slide towards the rim.
+            Mode::Back { start, until } => {
+                let until =
+                    if pitch.abs().max(roll.abs()) > p.level { until.max(t + p.level_s) } else { until };
+                self.mode = if t >= until.min(start + p.back_max_s) {
+                    Mode::Turn
+                } else {
+                    Mode::Back { start, until }
+                };
+            }
+            Mode::Turn if wrap_angle(self.heading - self.yaw).abs() < p.turn_done => {
+                self.mode = Mode::Skirt { until: t + p.skirt_s };
             }
             Mode::Skirt { until } if t >= until => {
                 self.heading = 0.0;
@@ -175,8 +216,36 @@ mod tests {
             r.update(t, 0.02, quat(0.0, 0.0, 0.0));
         }
         assert_eq!(r.stride_scale(), [-1.0, 1.0], "spinning left on the spot");
-        r.update(t + 0.02, 0.02, quat(0.0, 0.0, TURN_RAD));
+        r.update(t + 0.02, 0.02, quat(0.0, 0.0, PARAMS.turn_rad));
         assert_eq!(r.observation()[..4], [0.0, 0.0, 0.0, 1.0], "skirting");
+    }
+
+    /// While the body still leans (on the approach slope) it keeps backing off, and it turns only
+    /// once the body has been level for `level_s`, or when `back_max_s` runs out.
+    #[test]
+    fn it_backs_off_until_the_body_is_level() {
+        let backing = |r: &Reflex| r.observation()[1] == 1.0;
+        let run = |lean_s: f64| {
+            let mut r = Reflex::default();
+            let mut t = 0.0;
+            r.update(0.02, 0.02, quat(0.0, 0.3, 0.0));
+            assert!(backing(&r), "a sharp nose-down pitch triggers");
+            let mut ended = None;
+            while t < 4.0 && ended.is_none() {
+                t += 0.02;
+                // Still nose-down by 0.05 rad (under the trigger, over `level`) for `lean_s`.
+                let pitch = if t < lean_s { 0.05 } else { 0.0 };
+                r.update(t, 0.02, quat(0.0, pitch, 0.0));
+                ended = (!backing(&r)).then_some(t);
+            }
+            ended.expect("the walk backwards ends")
+        };
+        let short = run(0.0);
+        assert!((PARAMS.back_s..PARAMS.back_s + 0.05).contains(&short), "level at once: {short}");
+        let long = run(1.5);
+        assert!((long - (1.5 + PARAMS.level_s)).abs() < 0.1, "leaning 1.5 s: {long}");
+        let capped = run(10.0);
+        assert!((capped - PARAMS.back_max_s).abs() < 0.05, "never level: {capped}");
     }
 
     #[test]
