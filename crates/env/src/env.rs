@@ -120,7 +120,7 @@ impl HexapodEnv {
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
         let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
         Ok(Self {
-            layout: ObsLayout::new(&cfg.obs, prior.is_some(), prior.is_some() && cfg.gait_prior.reflex),
+            layout: ObsLayout::new(&cfg.obs, prior.is_some(), cfg.gait_prior.reflex),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
             prior,
             w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
@@ -208,7 +208,8 @@ impl HexapodEnv {
             self.sim.step_control(&pose, &pose, self.substeps);
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
-        let reflex = (self.prior.is_some() && self.cfg.gait_prior.reflex).then(Reflex::default);
+        // `GaitPrior::new` refused a reflex without the prior.
+        let reflex = self.cfg.gait_prior.reflex.then(Reflex::default);
         self.episode =
             Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, phase0, reflex, rng });
         self.observe(obs);
@@ -260,8 +261,9 @@ impl HexapodEnv {
     }
 
     /// The gait prior's clock for the next action: episode time [s] at the end of the control
-    /// period it covers (or the one being measured, before the step counter advances), and the phase the episode's gait started at (0 or ½); `None` outside an
-    /// episode. Scripted controllers that follow the prior's timing read it.
+    /// period it covers (or the one being measured, before the step counter advances), and the
+    /// phase the episode's gait started at (0 or ½); `None` outside an episode. Scripted
+    /// controllers that follow the prior's timing read it.
     pub fn gait_clock(&self) -> Option<(f64, f64)> {
         self.episode.as_ref().map(|ep| ((ep.step + 1) as f64 * self.dt(), ep.phase0))
     }
@@ -276,22 +278,23 @@ impl HexapodEnv {
         fell || diverged || (self.cfg.termination.pit_entry && in_pit)
     }
 
-    /// Every reward term of the state just reached (torso `quat`, its roll/pitch/yaw `angles`),
-    /// after `action`.
+    /// Every reward term of the state just reached (torso `quat`, its roll/pitch/yaw `angles`,
+    /// its velocity `[forward, lateral]` along the start heading [m/s]), after `action`.
     fn reward_terms(
         &self,
         action: &[f32],
         quat: [f64; 4],
         angles: [f64; 3],
+        heading_vel: [f64; 2],
         terminated: bool,
     ) -> RewardTerms {
         let ep = self.episode.as_ref().expect("reward runs inside an episode");
         let sim = &self.sim;
         let qvel = sim.data().qvel();
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
-        let (s, c) = ep.yaw0.sin_cos();
+        let [forward, lateral] = heading_vel;
         let v = match self.cfg.velocity {
-            VelocityMode::Forward => c * vx + s * vy,
+            VelocityMode::Forward => forward,
             VelocityMode::Horizontal => vx.hypot(vy),
         };
         let joint_vel = sim.joint_velocities();
@@ -302,7 +305,7 @@ impl HexapodEnv {
             roll: angles[0],
             pitch: angles[1],
             vz,
-            v_lat: -s * vx + c * vy,
+            v_lat: lateral,
             action,
             prev_action: &ep.prev_action,
             torque: &sim.data().actuator_force()[..18],
@@ -320,6 +323,7 @@ impl HexapodEnv {
         let qvel = sim.data().qvel();
         let (s, c) = ep.yaw0.sin_cos();
         let forward = c * qvel[0] + s * qvel[1];
+        let lateral = -s * qvel[0] + c * qvel[1];
         let ground_z = self.terrain.heightmap.height_at_mujoco(pos[0], pos[1]);
         let t = &self.cfg.termination;
         let fell = pos[2] - ground_z < t.min_height
@@ -335,7 +339,8 @@ impl HexapodEnv {
         let inside = |x: f64, y: f64| self.terrain.inside_pit(x, y);
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let diverged = sim.diverged();
-        let terms = self.reward_terms(action, quat, angles, self.ends_episode(fell, in_pit, diverged));
+        let terminated = self.ends_episode(fell, in_pit, diverged);
+        let terms = self.reward_terms(action, quat, angles, [forward, lateral], terminated);
         let info = StepInfo {
             terms,
             t: self.gait_clock().expect("measure runs inside an episode").0,
