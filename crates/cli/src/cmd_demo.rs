@@ -52,7 +52,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             policy: None,
             task: task.into(),
             controller: "tripod".into(),
-            preset: "fast".into(),
+            preset: None,
             episodes: d.episodes,
             seed: d.seed,
             json: None,

@@ -20,8 +20,9 @@ pub struct EvalArgs {
     pub task: String,
     /// `policy`, `tripod` or `reflex`.
     pub controller: String,
-    /// Tripod preset when the controller is the gait.
-    pub preset: String,
+    /// Gait preset of the scripted controllers; `None`: `fast` for the tripod, `short` for the
+    /// reflex (the gait each is reported with).
+    pub preset: Option<String>,
     /// Episodes.
     pub episodes: usize,
     /// Terrain seed.
@@ -74,7 +75,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
     }
     let (file, eps) = match a.controller.as_str() {
         "tripod" => {
-            let params = crate::cmd_gait::preset(&a.preset)?;
+            let params = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("fast"))?;
             let mut ctrl = TripodController::new(params);
             evaluate(
                 &EnvConfig { task, ..EnvConfig::default() },
@@ -84,11 +85,13 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             )?
         }
         "reflex" => {
-            // The fast tripod steered by the pit reflex, with a zero residual (so the action
-            // ranges do not matter).
+            // The tripod steered by the pit reflex, with a zero residual (so the action ranges
+            // do not matter). Its default gait takes short steps, so that a foot lands on the
+            // pit's approach ring before the rim (docs/experiments.md, session 6).
+            let gait = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("short"))?;
             let cfg = EnvConfig {
                 task,
-                gait_prior: GaitPriorConfig { enabled: true, reflex: true, ..Default::default() },
+                gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
             evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?

@@ -13,7 +13,8 @@ pub fn preset(name: &str) -> Result<TripodParams> {
     match name {
         "stock" => Ok(TripodParams::default()),
         "fast" => Ok(TripodParams::fast()),
-        other => Err(anyhow!("unknown gait preset `{other}` (expected stock or fast)")),
+        "short" => Ok(TripodParams::short_step()),
+        other => Err(anyhow!("unknown gait preset `{other}` (expected stock, fast or short)")),
     }
 }
 

@@ -93,9 +93,10 @@ enum Command {
         /// policy, tripod (open-loop gait) or reflex (scripted pit reflex).
         #[arg(long, default_value = "policy")]
         controller: String,
-        /// Tripod preset (stock or fast) for --controller tripod.
-        #[arg(long, default_value = "fast")]
-        preset: String,
+        /// Gait preset (stock, fast or short) for --controller tripod (default fast) or reflex
+        /// (default short).
+        #[arg(long)]
+        preset: Option<String>,
         /// Number of episodes.
         #[arg(long, default_value_t = 20)]
         episodes: usize,
@@ -129,7 +130,7 @@ enum Command {
         /// Duration [s].
         #[arg(long, default_value_t = 10.0)]
         seconds: f64,
-        /// Gait preset: stock (40 mm stride) or fast (aimed at 0.4 m/s).
+        /// Gait preset: stock (40 mm stride), fast (aimed at 0.4 m/s) or short (fast in shorter steps).
         #[arg(long, default_value = "stock")]
         preset: String,
         /// Override a gait parameter, e.g. --set stride=0.06 (repeatable).

@@ -153,3 +153,39 @@ fn the_reflex_triggers_on_the_pit_and_not_on_bare_ground() {
         assert!(bare.is_none(), "seed {seed}: triggered on bare ground at step {bare:?}");
     }
 }
+
+/// Why the reflex walks the `short` preset: a foot's step over the ground (the distance between
+/// two footholds) must be well under the pit's 0.25 m approach ring, so that a foot lands on the
+/// ring, where the body tilts, at least once before the rim. Measured on perlin ground: the left
+/// front foot's position at mid-stance, one gait cycle apart, from 1.5 s on (after the ramp).
+/// (Measured: fast 0.221 m, short 0.168 m.)
+#[test]
+fn the_short_preset_steps_well_inside_the_approach_ring() {
+    let step_length = |gait: TripodParams| {
+        let period = gait.period;
+        let cfg = EnvConfig {
+            gait_prior: GaitPriorConfig { enabled: true, gait, ..Default::default() },
+            ..Default::default()
+        };
+        let mut env = HexapodEnv::new(cfg).expect("env");
+        env.reset(3).expect("reset");
+        // The left front foot (tripod 0) stands during the second half of each cycle: sample it
+        // at the first step past each mid-stance.
+        let cycle = |t: f64| (t / period + 0.25).floor() as i64;
+        let (mut holds, mut last) = (Vec::new(), None);
+        for _ in 0..env.max_steps() / 2 {
+            let s = env.step(&[0.0; 18]).expect("step");
+            if s.info.t > 1.5 && last != Some(cycle(s.info.t)) {
+                holds.push(s.info.feet_xy[0]);
+            }
+            last = Some(cycle(s.info.t));
+        }
+        let steps: Vec<f64> =
+            holds.windows(2).map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1])).collect();
+        assert!(steps.len() >= 5, "{} footholds", holds.len());
+        steps.iter().sum::<f64>() / steps.len() as f64
+    };
+    let (fast, short) = (step_length(TripodParams::fast()), step_length(TripodParams::short_step()));
+    assert!(fast > 0.2, "fast steps {fast:.3} m");
+    assert!(short < 0.18, "short steps {short:.3} m");
+}

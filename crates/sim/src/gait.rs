@@ -49,6 +49,14 @@ impl TripodParams {
         Self { stride: 0.120, step_height: 0.025, period: 0.5, body_height: 0.09, ..Self::default() }
     }
 
+    /// The fast preset's stride rate (nominal 0.48 m/s) in 20 % shorter, lower steps (stride
+    /// 96 mm, period 0.4 s, step 20 mm): the pit reflex's gait. A foot advances ≈ 0.16 m per step
+    /// at 0.4 m/s instead of ≈ 0.2 m, so it lands on a pit's 0.25 m approach ring at least once
+    /// well before the rim, where the body tilts (docs/experiments.md, session 6).
+    pub fn short_step() -> Self {
+        Self { stride: 0.096, step_height: 0.02, period: 0.4, ..Self::fast() }
+    }
+
     /// Nominal forward speed [m/s] = 2·stride / period.
     pub fn nominal_speed(&self) -> f64 {
         2.0 * self.stride / self.period
@@ -195,8 +203,15 @@ mod tests {
     }
 
     #[test]
-    fn both_presets_are_reachable() {
-        for p in [TripodParams::default(), TripodParams::fast()] {
+    fn short_step_keeps_the_fast_speed_in_shorter_steps() {
+        let (fast, short) = (TripodParams::fast(), TripodParams::short_step());
+        assert!((fast.nominal_speed() - short.nominal_speed()).abs() < 1e-12);
+        assert!(short.stride < 0.85 * fast.stride && short.validate().is_ok());
+    }
+
+    #[test]
+    fn every_preset_is_reachable() {
+        for p in [TripodParams::default(), TripodParams::fast(), TripodParams::short_step()] {
             let g = TripodGait::new(RobotSpec::jethexa(), p);
             for i in 0..100 {
                 g.targets(i as f64 * 0.01).expect("reachable");
