@@ -9,7 +9,6 @@ use hexapod_sim::Sim;
 use hexapod_terrain::{Terrain, TerrainSpec};
 use rand::{Rng, RngCore, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::Serialize;
 
 use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
@@ -17,65 +16,9 @@ use crate::gait_prior::GaitPrior;
 use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
 use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
+use crate::step::{Step, StepInfo, StepResult};
 use crate::task::{TaskKind, HFIELD_RANGE};
 use crate::EnvError;
-
-/// What one step measured (for logging and evaluation; never observed by the policy).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
-pub struct StepInfo {
-    /// Every reward term, raw and weighted.
-    pub terms: RewardTerms,
-    /// Time since the episode started [s].
-    pub t: f64,
-    /// Torso velocity along the start heading [m/s].
-    pub forward_speed: f64,
-    /// Torso world position [m].
-    pub pos: [f64; 3],
-    /// Torso roll, pitch, yaw [rad].
-    pub rpy: [f64; 3],
-    /// Terrain height under the torso [m].
-    pub ground_z: f64,
-    /// Torso vertical acceleration in the world [m/s²] (accelerometer, gravity removed).
-    pub vert_acc: f64,
-    /// Foot world (x, y) [m], leg order.
-    pub feet_xy: [[f64; 2]; 6],
-    /// Joint angles [rad].
-    pub joints: [f64; 18],
-    /// The robot fell (height, tilt or torso contact).
-    pub fell: bool,
-    /// The torso or a foot is inside a pit's rim (ground truth; false without a pit).
-    pub in_pit: bool,
-    /// The physics diverged (MuJoCo warning or non-finite state).
-    pub diverged: bool,
-}
-
-/// Result of a step whose observation went into a caller's buffer.
-#[derive(Debug, Clone, Copy)]
-pub struct StepResult {
-    /// Reward (the sum of `info.terms`' weighted terms).
-    pub reward: f64,
-    /// Terminal state: fall or divergence (no bootstrap).
-    pub terminated: bool,
-    /// Time limit reached (bootstrap).
-    pub truncated: bool,
-    /// Measurements.
-    pub info: StepInfo,
-}
-
-/// Gymnasium-style step result with an owned observation.
-#[derive(Debug, Clone)]
-pub struct Step {
-    /// Observation after the step.
-    pub obs: Vec<f32>,
-    /// Reward.
-    pub reward: f64,
-    /// Terminal state.
-    pub terminated: bool,
-    /// Time limit reached.
-    pub truncated: bool,
-    /// Measurements.
-    pub info: StepInfo,
-}
 
 #[derive(Debug, Clone)]
 struct Episode {
@@ -83,6 +26,8 @@ struct Episode {
     yaw0: f64,
     prev_action: [f32; 18],
     prev_targets: [f64; 18],
+    /// Torso height above the ground under it at the last measurement [m].
+    height: f64,
     /// Phase the gait prior's cycle started at (0 or ½).
     phase0: f64,
     /// The pit reflex steering the prior (with `gait_prior.reflex`).
@@ -208,10 +153,19 @@ impl HexapodEnv {
             self.sim.step_control(&pose, &pose, self.substeps);
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
+        let height = self.height_above_ground();
         // `GaitPrior::new` refused a reflex without the prior.
         let reflex = self.cfg.gait_prior.reflex.then(Reflex::default);
-        self.episode =
-            Some(Episode { step: 0, yaw0, prev_action: [0.0; 18], prev_targets: pose, phase0, reflex, rng });
+        self.episode = Some(Episode {
+            step: 0,
+            yaw0,
+            prev_action: [0.0; 18],
+            prev_targets: pose,
+            height,
+            phase0,
+            reflex,
+            rng,
+        });
         self.observe(obs);
         Ok(())
     }
@@ -242,6 +196,7 @@ impl HexapodEnv {
         let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
         ep.step += 1;
         ep.prev_targets = targets;
+        ep.height = info.pos[2] - info.ground_z;
         ep.prev_action.iter_mut().zip(action).for_each(|(p, a)| *p = a.clamp(-1.0, 1.0));
         let truncated = !terminated && ep.step >= self.max_steps;
         self.observe(obs);
@@ -278,14 +233,21 @@ impl HexapodEnv {
         fell || diverged || (self.cfg.termination.pit_entry && in_pit)
     }
 
+    /// Torso height above the terrain under it [m].
+    fn height_above_ground(&self) -> f64 {
+        let p = self.sim.torso_pos();
+        p[2] - self.terrain.heightmap.height_at_mujoco(p[0], p[1])
+    }
+
     /// Every reward term of the state just reached (torso `quat`, its roll/pitch/yaw `angles`,
-    /// its velocity `[forward, lateral]` along the start heading [m/s]), after `action`.
+    /// its velocity `[forward, lateral]` along the start heading [m/s], its `height` above the
+    /// ground [m]), after `action`.
     fn reward_terms(
         &self,
         action: &[f32],
-        quat: [f64; 4],
-        angles: [f64; 3],
+        (quat, angles): ([f64; 4], [f64; 3]),
         heading_vel: [f64; 2],
+        height: f64,
         terminated: bool,
     ) -> RewardTerms {
         let ep = self.episode.as_ref().expect("reward runs inside an episode");
@@ -305,6 +267,7 @@ impl HexapodEnv {
             roll: angles[0],
             pitch: angles[1],
             vz,
+            h_rate: (height - ep.height) / self.dt(),
             v_lat: lateral,
             action,
             prev_action: &ep.prev_action,
@@ -340,7 +303,8 @@ impl HexapodEnv {
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let diverged = sim.diverged();
         let terminated = self.ends_episode(fell, in_pit, diverged);
-        let terms = self.reward_terms(action, quat, angles, [forward, lateral], terminated);
+        let terms =
+            self.reward_terms(action, (quat, angles), [forward, lateral], pos[2] - ground_z, terminated);
         let info = StepInfo {
             terms,
             t: self.gait_clock().expect("measure runs inside an episode").0,

@@ -16,11 +16,13 @@ pub mod obs;
 pub mod reflex;
 pub mod reward;
 pub mod steering;
+mod step;
 pub mod task;
 pub mod vec_env;
 
 pub use config::EnvConfig;
-pub use env::{HexapodEnv, Step, StepInfo, StepResult};
+pub use env::HexapodEnv;
+pub use step::{Step, StepInfo, StepResult};
 pub use task::TaskKind;
 pub use vec_env::VecEnv;
 

@@ -8,8 +8,8 @@
 //! - obstacle, eq. 17: r_e = (4·pitch)² + (3·roll)²
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
-//! Extra shaping terms (action rate, mechanical power, vertical and lateral velocity, a one-off
-//! termination penalty) exist for experiments; their weights default to zero, so the default
+//! Extra shaping terms (action rate, mechanical power, vertical velocity, the rate of the torso's
+//! height above the ground, lateral velocity, a one-off termination penalty) exist for experiments; their weights default to zero, so the default
 //! reward is the paper's.
 
 use serde::{Deserialize, Serialize};
@@ -32,6 +32,11 @@ pub struct RewardWeights {
     pub power: f64,
     /// Weight on the torso's vertical velocity squared [s²/m²]. Default 0.
     pub vertical_velocity: f64,
+    /// Weight on the squared rate of change of the torso's height above the ground under it
+    /// [s²/m²]. Default 0. The evaluator's vertical std is the spread of that height; v_z² alone
+    /// also punishes following the terrain's slopes. The reward reads the true ground height
+    /// (privileged, like every reward term); the policy does not observe it.
+    pub height_rate: f64,
     /// Weight on the squared torso velocity across the start heading [s²/m²]. Default 0.
     /// Eq. 15 rewards only the forward component and eq. 16 only the yaw, so nothing in the
     /// paper's reward stops the robot from crabbing sideways (lateral drift is a walk target).
@@ -51,6 +56,7 @@ impl Default for RewardWeights {
             action_rate: 0.0,
             power: 0.0,
             vertical_velocity: 0.0,
+            height_rate: 0.0,
             lateral_velocity: 0.0,
             termination: 0.0,
         }
@@ -98,6 +104,11 @@ pub fn vertical_velocity_penalty(vz: f64) -> f64 {
     vz * vz
 }
 
+/// Height-rate penalty ḣ² [m²/s²], h the torso's height above the ground under it.
+pub fn height_rate_penalty(h_rate: f64) -> f64 {
+    h_rate * h_rate
+}
+
 /// Lateral-velocity penalty v_lat² [m²/s²], v_lat the velocity across the start heading.
 pub fn lateral_velocity_penalty(v_lat: f64) -> f64 {
     v_lat * v_lat
@@ -123,6 +134,8 @@ pub struct RewardInputs<'a> {
     pub pitch: f64,
     /// Torso vertical velocity [m/s].
     pub vz: f64,
+    /// Rate of the torso's height above the ground under it over the last control period [m/s].
+    pub h_rate: f64,
     /// Torso horizontal velocity across the start heading [m/s].
     pub v_lat: f64,
     /// This step's normalised action.
@@ -152,6 +165,8 @@ pub struct RewardTerms {
     pub power_raw: f64,
     /// v_z² [m²/s²].
     pub vertical_velocity_raw: f64,
+    /// ḣ² [m²/s²].
+    pub height_rate_raw: f64,
     /// v_lat² [m²/s²].
     pub lateral_velocity_raw: f64,
     /// 1 on the terminating step.
@@ -168,6 +183,8 @@ pub struct RewardTerms {
     pub power: f64,
     /// −w·v_z².
     pub vertical_velocity: f64,
+    /// −w·ḣ².
+    pub height_rate: f64,
     /// −w·v_lat².
     pub lateral_velocity: f64,
     /// −w·[terminated].
@@ -178,7 +195,7 @@ pub struct RewardTerms {
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 8;
+    pub const N: usize = 9;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -189,6 +206,7 @@ impl RewardTerms {
             ("action_rate", self.action_rate),
             ("power", self.power),
             ("vertical_velocity", self.vertical_velocity),
+            ("height_rate", self.height_rate),
             ("lateral_velocity", self.lateral_velocity),
             ("termination", self.termination),
         ]
@@ -205,6 +223,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         action_rate_raw: action_rate_penalty(x.action, x.prev_action),
         power_raw: power_penalty(x.torque, x.qvel),
         vertical_velocity_raw: vertical_velocity_penalty(x.vz),
+        height_rate_raw: height_rate_penalty(x.h_rate),
         lateral_velocity_raw: lateral_velocity_penalty(x.v_lat),
         termination_raw: termination_penalty(x.terminated),
         ..RewardTerms::default()
@@ -216,10 +235,17 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.action_rate = -w.action_rate * t.action_rate_raw;
     t.power = -w.power * t.power_raw;
     t.vertical_velocity = -w.vertical_velocity * t.vertical_velocity_raw;
+    t.height_rate = -w.height_rate * t.height_rate_raw;
     t.lateral_velocity = -w.lateral_velocity * t.lateral_velocity_raw;
     t.termination = -w.termination * t.termination_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
-    t.total = paper + t.action_rate + t.power + t.vertical_velocity + t.lateral_velocity + t.termination;
+    t.total = paper
+        + t.action_rate
+        + t.power
+        + t.vertical_velocity
+        + t.height_rate
+        + t.lateral_velocity
+        + t.termination;
     t
 }
 
@@ -260,6 +286,7 @@ mod tests {
         assert!((action_rate_penalty(&[1.0, 0.5], &[0.0, 0.0]) - 1.25).abs() < 1e-12);
         assert!((power_penalty(&[2.0, -1.0], &[1.0, 3.0]) - 5.0).abs() < 1e-12);
         assert_eq!(vertical_velocity_penalty(-0.3), 0.09);
+        assert!((height_rate_penalty(-0.02) - 4e-4).abs() < 1e-15);
         assert_eq!(lateral_velocity_penalty(0.5), 0.25);
         assert_eq!((termination_penalty(true), termination_penalty(false)), (1.0, 0.0));
     }
@@ -272,6 +299,7 @@ mod tests {
             action_rate: 0.3,
             power: 0.01,
             vertical_velocity: 2.0,
+            height_rate: 3.0,
             lateral_velocity: 1.5,
             termination: 50.0,
             ..Default::default()
@@ -288,6 +316,7 @@ mod tests {
                 roll: rng.gen_range(-1.0..1.0),
                 pitch: rng.gen_range(-1.0..1.0),
                 vz: rng.gen_range(-1.0..1.0),
+                h_rate: rng.gen_range(-0.5..0.5),
                 v_lat: rng.gen_range(-1.0..1.0),
                 action: &a,
                 prev_action: &p,

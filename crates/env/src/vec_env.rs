@@ -8,7 +8,8 @@
 use rayon::prelude::*;
 
 use crate::config::EnvConfig;
-use crate::env::{HexapodEnv, StepInfo};
+use crate::env::HexapodEnv;
+use crate::step::StepInfo;
 use crate::EnvError;
 
 /// SplitMix64 finaliser: decorrelates nearby integers.

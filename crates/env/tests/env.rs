@@ -224,3 +224,29 @@ fn mirrored_actions_on_flat_ground_give_mirrored_observations() {
     }
     assert!(checked > 40, "only {checked} entries moved");
 }
+
+/// The height-rate term reads the torso's height above the ground under it, differenced over
+/// one control period: recomputed here from the step's own measurements.
+#[test]
+fn height_rate_is_the_rate_of_the_height_above_the_ground() {
+    let mut cfg = EnvConfig { task: TaskKind::Walk, ..Default::default() };
+    cfg.reward.height_rate = 5.0;
+    let mut env = HexapodEnv::new(cfg).expect("env");
+    env.reset(3).expect("reset");
+    let dt = env.dt();
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+    let mut prev: Option<f64> = None;
+    let mut moved = 0.0f64;
+    for _ in 0..60 {
+        let s = env.step(&random_actions(&mut rng, 1)).expect("step");
+        let h = s.info.pos[2] - s.info.ground_z;
+        if let Some(p) = prev {
+            let rate = (h - p) / dt;
+            assert!((s.info.terms.height_rate_raw - rate * rate).abs() < 1e-12, "{rate}");
+            assert!((s.info.terms.height_rate + 5.0 * rate * rate).abs() < 1e-12);
+            moved = moved.max(rate.abs());
+        }
+        prev = Some(h);
+    }
+    assert!(moved > 0.01, "random actions move the torso: peak rate {moved} m/s");
+}

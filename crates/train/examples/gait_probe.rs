@@ -26,6 +26,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let cfg = EnvConfig {
         task,
         gait_prior: GaitPriorConfig { enabled: true, reflex, gait: gait.clone(), ..Default::default() },
+        // HEXAPOD_PROBE_FLAT=1: the task's scoring on flat ground (what the relief adds).
+        terrain: std::env::var_os("HEXAPOD_PROBE_FLAT")
+            .map(|_| hexapod_terrain::TerrainSpec::default_for(hexapod_terrain::TerrainKind::Flat)),
         ..EnvConfig::default()
     };
     let (file, _) = evaluate(&cfg, &mut PriorController { name: "probe".into() }, seed, episodes)?;

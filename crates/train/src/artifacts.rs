@@ -92,8 +92,11 @@ pub fn read_training_curve(dir: &Path) -> Result<Option<(String, SeedCurve)>, Tr
         .collect();
     let mut label = cfg.algo.name().to_uppercase();
     let r = &cfg.env.reward;
-    let shaped =
-        r.action_rate > 0.0 || r.power > 0.0 || r.vertical_velocity > 0.0 || r.lateral_velocity > 0.0;
+    let shaped = r.action_rate > 0.0
+        || r.power > 0.0
+        || r.vertical_velocity > 0.0
+        || r.height_rate > 0.0
+        || r.lateral_velocity > 0.0;
     if cfg.env.gait_prior.enabled {
         label.push_str(" + gait prior");
     } else if shaped || cfg.env.obs.prev_action {
