@@ -94,7 +94,9 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
-            evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?
+            let mut out = evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?;
+            out.0.policy = format!("reflex on the {} gait", a.preset.as_deref().unwrap_or("short"));
+            out
         }
         "policy" => {
             let dir =
