@@ -156,3 +156,29 @@ fn eval_and_report_produce_every_figure() {
     assert!(std::fs::read_to_string(rep.join("report.md")).expect("md").contains("paper"));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The scripted reflex walks the short-step gait unless `--preset` names another, and its eval
+/// file says which; an unknown preset is a clean error.
+#[test]
+fn reflex_eval_defaults_to_the_short_gait_and_names_it() {
+    let d = tmp("reflex");
+    std::fs::create_dir_all(&d).expect("dir");
+    let run = |preset: Option<&str>| {
+        let json = d.join(format!("{}.json", preset.unwrap_or("default")));
+        let mut args =
+            vec!["eval", "--controller", "reflex", "--task", "avoid-pit", "--episodes", "1", "--seed", "5"];
+        args.extend(preset.map(|p| ["--preset", p]).into_iter().flatten());
+        args.extend(["--json", json.to_str().unwrap_or_default()]);
+        let out = hexapod(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+        (v["policy"].as_str().unwrap_or_default().to_string(), v["episodes"][0]["distance_m"].as_f64())
+    };
+    let (default, short, fast) = (run(None), run(Some("short")), run(Some("fast")));
+    assert_eq!(default, short, "the default is the short gait");
+    assert!(default.0.contains("short") && fast.0.contains("fast"), "{default:?} {fast:?}");
+    assert_ne!(default.1, fast.1, "the preset changes the walk");
+    assert_clean_error(&hexapod(&["eval", "--controller", "reflex", "--preset", "bogus"]), "bogus");
+    let _ = std::fs::remove_dir_all(&d);
+}
