@@ -86,8 +86,8 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         }
         "reflex" => {
             // The tripod steered by the pit reflex, with a zero residual (so the action ranges
-            // do not matter). Its default gait takes short steps, so that a foot lands on the
-            // pit's approach ring before the rim (docs/experiments.md, session 6).
+            // do not matter). Its default gait takes short steps, so that a foot stands well
+            // inside the pit's approach ring before the rim (docs/experiments.md, session 6).
             let gait = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("short"))?;
             let cfg = EnvConfig {
                 task,

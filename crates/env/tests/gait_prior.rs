@@ -155,8 +155,9 @@ fn the_reflex_triggers_on_the_pit_and_not_on_bare_ground() {
 }
 
 /// Why the reflex walks the `short` preset: a foot's step over the ground (the distance between
-/// two footholds) must be well under the pit's 0.25 m approach ring, so that a foot lands on the
-/// ring, where the body tilts, at least once before the rim. Measured on perlin ground: the left
+/// two footholds) must be well under the pit's 0.25 m approach ring: with steps of L the deepest
+/// foothold on the ring before the rim is at least 0.25 − L in, where the body tilts (8 cm for
+/// the short preset, 3 cm for the fast one). Measured on perlin ground: the left
 /// front foot's position at mid-stance, one gait cycle apart, from 1.5 s on (after the ramp).
 /// (Measured: fast 0.221 m, short 0.168 m.)
 #[test]

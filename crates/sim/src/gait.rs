@@ -50,9 +50,10 @@ impl TripodParams {
     }
 
     /// The fast preset's stride rate (nominal 0.48 m/s) in 20 % shorter, lower steps (stride
-    /// 96 mm, period 0.4 s, step 20 mm): the pit reflex's gait. A foot advances ≈ 0.16 m per step
-    /// at 0.4 m/s instead of ≈ 0.2 m, so it lands on a pit's 0.25 m approach ring at least once
-    /// well before the rim, where the body tilts (docs/experiments.md, session 6).
+    /// 96 mm, period 0.4 s, step 20 mm): the pit reflex's gait. Footholds are ≈ 0.17 m apart at
+    /// 0.4 m/s instead of ≈ 0.22 m, so on a pit's 0.25 m approach ring the deepest one before the
+    /// rim is always ≥ 8 cm in, where the body tilts, not as little as 3 cm
+    /// (docs/experiments.md, session 6).
     pub fn short_step() -> Self {
         Self { stride: 0.096, step_height: 0.02, period: 0.4, ..Self::fast() }
     }
