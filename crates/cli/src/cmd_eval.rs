@@ -88,14 +88,15 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             // The tripod steered by the pit reflex, with a zero residual (so the action ranges
             // do not matter). Its default gait takes short steps, so that a foot stands well
             // inside the pit's approach ring before the rim (docs/experiments.md, session 6).
-            let gait = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("short"))?;
+            let preset = a.preset.as_deref().unwrap_or("short");
+            let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {
                 task,
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
             let mut out = evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?;
-            out.0.policy = format!("reflex on the {} gait", a.preset.as_deref().unwrap_or("short"));
+            out.0.policy = format!("reflex on the {preset} gait");
             out
         }
         "policy" => {

@@ -39,10 +39,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             _ => None,
         };
         let (_, phase0) = env.gait_clock().ok_or("no episode")?;
+        let hm = env.terrain().heightmap.clone();
         for s in 0..env.max_steps() {
             let st = env.step(&[0.0; 18])?;
             let mode = (0..4).find(|&m| st.obs[reflex + m] > 0.5).unwrap_or(9);
-            let hm = env.terrain().heightmap.clone();
             let sim = env.sim_mut();
             let (ctrl, q) = (sim.data().ctrl().to_vec(), sim.joint_angles());
             let force = sim.data().actuator_force()[..18].to_vec();
