@@ -18,6 +18,7 @@ use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
 use crate::step::{Step, StepInfo, StepResult};
 use crate::task::{TaskKind, HFIELD_RANGE};
+use crate::terrain_follow::FootholdMemory;
 use crate::EnvError;
 
 #[derive(Debug, Clone)]
@@ -32,6 +33,8 @@ struct Episode {
     phase0: f64,
     /// The pit reflex steering the prior (with `gait_prior.reflex`).
     reflex: Option<Reflex>,
+    /// Remembered footholds and the body lift they ask for (with `gait_prior.terrain_follow`).
+    follow: Option<(FootholdMemory, f64)>,
     rng: ChaCha8Rng,
 }
 
@@ -155,7 +158,8 @@ impl HexapodEnv {
         let yaw0 = rpy(self.sim.torso_quat())[2];
         let height = self.height_above_ground();
         // `GaitPrior::new` refused a reflex without the prior.
-        let reflex = self.cfg.gait_prior.reflex.then(Reflex::default);
+        let gp = &self.cfg.gait_prior;
+        let reflex = gp.reflex.then(Reflex::default);
         self.episode = Some(Episode {
             step: 0,
             yaw0,
@@ -164,6 +168,7 @@ impl HexapodEnv {
             height,
             phase0,
             reflex,
+            follow: gp.terrain_follow.then(|| (FootholdMemory::new(gp.follow_max_lift), 0.0)),
             rng,
         });
         self.observe(obs);
@@ -199,6 +204,7 @@ impl HexapodEnv {
         ep.height = info.pos[2] - info.ground_z;
         ep.prev_action.iter_mut().zip(action).for_each(|(p, a)| *p = a.clamp(-1.0, 1.0));
         let truncated = !terminated && ep.step >= self.max_steps;
+        self.follow_terrain();
         self.observe(obs);
         Ok(StepResult { reward, terminated, truncated, info })
     }
@@ -207,10 +213,11 @@ impl HexapodEnv {
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
         let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
-        let steer =
-            self.episode.as_ref().and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
+        let ep = self.episode.as_ref();
+        let steer = ep.and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
+        let lift = ep.and_then(|ep| ep.follow.as_ref()).map_or(0.0, |f| f.1);
         match &self.prior {
-            Some(p) => p.centre_steered(t, phase0, steer),
+            Some(p) => p.centre_lifted(t, phase0, steer, lift),
             None => Ok(*self.amap.neutral()),
         }
     }
@@ -226,6 +233,23 @@ impl HexapodEnv {
     /// The next action that commands joint targets `q` (for scripted controllers).
     pub fn action_for_targets(&self, q: &[f64; 18]) -> Result<[f32; 18], EnvError> {
         Ok(self.amap.action_about(&self.action_centre()?, q))
+    }
+
+    /// With terrain following: record the feet that stand now and set the next targets' lift.
+    fn follow_terrain(&mut self) {
+        let (Some(prior), Some(ep)) = (&self.prior, self.episode.as_mut()) else { return };
+        let Some((memory, lift)) = ep.follow.as_mut() else { return };
+        let sim = &self.sim;
+        let r = self.spec.foot_radius;
+        let soles = sim.indices().foot_geoms.map(|g| {
+            let p = sim.data().geom_xpos()[g];
+            [p[0], p[1], p[2] - r]
+        });
+        let left = std::array::from_fn(|i| self.spec.legs[i].hip[1] > 0.0);
+        let dt = self.substeps as f64 * sim.timestep();
+        let stance = prior.stance(ep.step as f64 * dt, ep.phase0);
+        let support = prior.stance((ep.step - 1) as f64 * dt, ep.phase0);
+        *lift = memory.update(stance, support, left, soles, sim.torso_pos(), rpy(sim.torso_quat())[2]);
     }
 
     /// Whether a step with these outcomes ends the episode as terminated.

@@ -30,11 +30,23 @@ pub struct GaitPriorConfig {
     /// Steer the gait with the blind pit reflex of `crate::reflex` (walk back, turn away, skirt
     /// when the torso tilts), and observe its state (a 6-wide `reflex` slice). Default false.
     pub reflex: bool,
+    /// Raise or lower the body so that it rides on the ground estimated from remembered
+    /// footholds rather than on its stance tripod's plane (`crate::terrain_follow`). Default false.
+    pub terrain_follow: bool,
+    /// Largest body lift (either way) terrain following may ask for [m]. Default 0.01.
+    pub follow_max_lift: f64,
 }
 
 impl Default for GaitPriorConfig {
     fn default() -> Self {
-        Self { enabled: false, gait: TripodParams::fast(), random_start_phase: false, reflex: false }
+        Self {
+            enabled: false,
+            gait: TripodParams::fast(),
+            random_start_phase: false,
+            reflex: false,
+            terrain_follow: false,
+            follow_max_lift: 0.01,
+        }
     }
 }
 
@@ -49,19 +61,28 @@ impl GaitPrior {
     /// every target of one cycle is reachable, so a bad gait fails at construction.
     pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, EnvError> {
         if !cfg.enabled {
-            if cfg.reflex {
-                return Err(EnvError::Gait(
-                    "gait_prior.reflex = true needs gait_prior.enabled = true".into(),
-                ));
+            for (on, key) in [(cfg.reflex, "reflex"), (cfg.terrain_follow, "terrain_follow")] {
+                if on {
+                    return Err(EnvError::Gait(format!(
+                        "gait_prior.{key} = true needs gait_prior.enabled = true"
+                    )));
+                }
             }
             return Ok(None);
         }
         cfg.gait.validate().map_err(|e| EnvError::Gait(format!("gait_prior.gait: {e}")))?;
+        if !(0.0..=0.03).contains(&cfg.follow_max_lift) {
+            return Err(EnvError::Gait(format!(
+                "gait_prior.follow_max_lift = {} outside [0, 0.03] m",
+                cfg.follow_max_lift
+            )));
+        }
         let prior = Self { gait: TripodGait::new(spec.clone(), cfg.gait.clone()) };
         let t_end = cfg.gait.ramp_time + cfg.gait.period;
-        for phase0 in [0.0, 0.5] {
+        let lift = if cfg.terrain_follow { cfg.follow_max_lift } else { 0.0 };
+        for (phase0, lift) in [(0.0, -lift), (0.5, -lift), (0.0, lift), (0.5, lift)] {
             for k in 0..=100 {
-                prior.centre(t_end * k as f64 / 100.0, phase0)?;
+                prior.centre_lifted(t_end * k as f64 / 100.0, phase0, [1.0, 1.0], lift)?;
             }
         }
         Ok(Some(prior))
@@ -76,9 +97,25 @@ impl GaitPrior {
     /// [`Self::centre`] with the left and right strides scaled by `stride_scale` (the reflex's
     /// steering; [`TripodGait::targets_steered`]).
     pub fn centre_steered(&self, t: f64, phase0: f64, stride_scale: [f64; 2]) -> Result<[f64; 18], EnvError> {
+        self.centre_lifted(t, phase0, stride_scale, 0.0)
+    }
+
+    /// [`Self::centre_steered`] with the body raised by `lift` [m] (terrain following).
+    pub fn centre_lifted(
+        &self,
+        t: f64,
+        phase0: f64,
+        stride_scale: [f64; 2],
+        lift: f64,
+    ) -> Result<[f64; 18], EnvError> {
         self.gait
-            .targets_steered(t, phase0, stride_scale)
+            .targets_lifted(t, phase0, stride_scale, lift)
             .map_err(|e| EnvError::Gait(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
+    }
+
+    /// Which legs stand at `t` (see [`TripodGait::stance`]).
+    pub fn stance(&self, t: f64, phase0: f64) -> [bool; 6] {
+        self.gait.stance(t, phase0)
     }
 
     /// Gait phase at `t` as (sin 2πφ, cos 2πφ), φ = t / period + `phase0` mod 1.

@@ -18,6 +18,7 @@ pub mod reward;
 pub mod steering;
 mod step;
 pub mod task;
+pub mod terrain_follow;
 pub mod vec_env;
 
 pub use config::EnvConfig;

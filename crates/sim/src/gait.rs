@@ -129,6 +129,27 @@ impl TripodGait {
     /// backwards (stance feet move forward), so [−1, 1] turns on the spot to the left. This is how
     /// a wheel-less robot steers without changing its timing: what the action space must allow.
     pub fn targets_steered(&self, t: f64, phase0: f64, stride_scale: [f64; 2]) -> Result<[f64; 18], IkError> {
+        self.targets_lifted(t, phase0, stride_scale, 0.0)
+    }
+
+    /// Which legs stand (rather than swing) at time `t` of a gait whose cycle started at `phase0`.
+    pub fn stance(&self, t: f64, phase0: f64) -> [bool; 6] {
+        let p = &self.params;
+        std::array::from_fn(|i| {
+            let tripod = self.spec.legs[i].id.tripod() as f64;
+            (t / p.period + phase0 + 0.5 * tripod).rem_euclid(1.0) >= 0.5
+        })
+    }
+
+    /// [`Self::targets_steered`] with the body raised by `lift` [m] above the gait's body height
+    /// (every foot target lowered by it), for terrain following.
+    pub fn targets_lifted(
+        &self,
+        t: f64,
+        phase0: f64,
+        stride_scale: [f64; 2],
+        lift: f64,
+    ) -> Result<[f64; 18], IkError> {
         let p = &self.params;
         let ramp = if p.ramp_time > 0.0 { (t / p.ramp_time).min(1.0) } else { 1.0 };
         let mut q = [0.0; 18];
@@ -140,7 +161,7 @@ impl TripodGait {
             let target = [
                 leg.hip[0] + p.stance_radius * c + dx,
                 leg.hip[1] + p.stance_radius * s,
-                -(p.body_height - self.spec.foot_radius) + dz,
+                -(p.body_height + lift - self.spec.foot_radius) + dz,
             ];
             q[3 * i..3 * i + 3].copy_from_slice(&leg_ik(&self.spec, leg, target)?);
         }
