@@ -168,7 +168,11 @@ impl HexapodEnv {
             height,
             phase0,
             reflex,
-            follow: gp.terrain_follow.then(|| (FootholdMemory::new(gp.follow_max_lift), 0.0)),
+            follow: gp.terrain_follow.then(|| {
+                let left = std::array::from_fn(|i| self.spec.legs[i].hip[1] > 0.0);
+                let corner = std::array::from_fn(|i| self.spec.legs[i].hip[0].abs() > 0.01);
+                (FootholdMemory::new(left, corner, gp.follow_max_lift), 0.0)
+            }),
             rng,
         });
         self.observe(obs);
@@ -245,11 +249,10 @@ impl HexapodEnv {
             let p = sim.data().geom_xpos()[g];
             [p[0], p[1], p[2] - r]
         });
-        let left = std::array::from_fn(|i| self.spec.legs[i].hip[1] > 0.0);
         let dt = self.substeps as f64 * sim.timestep();
         let stance = prior.stance(ep.step as f64 * dt, ep.phase0);
         let support = prior.stance((ep.step - 1) as f64 * dt, ep.phase0);
-        *lift = memory.update(stance, support, left, soles, sim.torso_pos(), rpy(sim.torso_quat())[2]);
+        *lift = memory.update(stance, support, soles, sim.torso_pos(), rpy(sim.torso_quat())[2]);
     }
 
     /// Whether a step with these outcomes ends the episode as terminated.

@@ -15,8 +15,8 @@
 
 use std::collections::VecDeque;
 
-/// Footholds kept per side: about 1.5 gait cycles of the three legs of that side.
-const MEMORY: usize = 9;
+/// Footholds kept per side: three gait cycles of the two corner legs of that side.
+const MEMORY: usize = 6;
 
 /// Per-episode memory of footholds and the lift it asks for.
 #[derive(Debug, Clone)]
@@ -27,26 +27,32 @@ pub struct FootholdMemory {
     current: [Option<[f64; 3]>; 6],
     /// Each leg's last finished foothold.
     last: [Option<[f64; 3]>; 6],
+    /// Which legs are on the left.
+    left: [bool; 6],
+    /// Which legs' footholds estimate the ground: the corner legs, which stand closer to the
+    /// torso's line than the middle ones (0.135 m against 0.195 m for the JetHexa). On the
+    /// shipped walk's test paths the estimate misses the ground under the torso by 2.47 mm with
+    /// them, by 2.69 mm with all six (scripts/height-floor.py's rows, session 7).
+    remembered: [bool; 6],
     max_lift: f64,
 }
 
 impl FootholdMemory {
-    /// An empty memory whose lift is clamped to ± `max_lift` [m].
-    pub fn new(max_lift: f64) -> Self {
-        Self { sides: Default::default(), current: [None; 6], last: [None; 6], max_lift }
+    /// An empty memory for legs on the `left` (else right) whose `remembered` legs' footholds
+    /// estimate the ground, with the lift clamped to ± `max_lift` [m].
+    pub fn new(left: [bool; 6], remembered: [bool; 6], max_lift: f64) -> Self {
+        Self { sides: Default::default(), current: [None; 6], last: [None; 6], left, remembered, max_lift }
     }
 
     /// Record the feet and return the body lift [m] for the next targets.
     ///
     /// `stance[i]`: leg i stands now (by the gait's phase); `support[i]`: it stood at the start
     /// of the control period just simulated, so it has carried the body through it (a foot that
-    /// has just touched down bears weight only a moment later); `left[i]`: leg i is on the left;
-    /// `soles`: world sole positions; `torso`: world torso position; `yaw`: heading [rad].
+    /// has just touched down bears weight only a moment later); `soles`: world sole positions; `torso`: world torso position; `yaw`: heading [rad].
     pub fn update(
         &mut self,
         stance: [bool; 6],
         support: [bool; 6],
-        left: [bool; 6],
         soles: [[f64; 3]; 6],
         torso: [f64; 3],
         yaw: f64,
@@ -55,10 +61,12 @@ impl FootholdMemory {
             match (stance[i], self.current[i]) {
                 (true, _) => self.current[i] = Some(soles[i]),
                 (false, Some(p)) => {
-                    let side = &mut self.sides[usize::from(!left[i])];
-                    side.push_back(p);
-                    if side.len() > MEMORY {
-                        side.pop_front();
+                    if self.remembered[i] {
+                        let side = &mut self.sides[usize::from(!self.left[i])];
+                        side.push_back(p);
+                        if side.len() > MEMORY {
+                            side.pop_front();
+                        }
                     }
                     self.current[i] = None;
                     self.last[i] = Some(p);
@@ -68,8 +76,7 @@ impl FootholdMemory {
         }
         let carrying: Vec<[f64; 3]> =
             (0..6).filter(|&i| support[i]).filter_map(|i| self.current[i].or(self.last[i])).collect();
-        let (Some(plane), Some(ground)) =
-            (plane_at(&carrying, torso), self.ground_estimate(left, torso, yaw))
+        let (Some(plane), Some(ground)) = (plane_at(&carrying, torso), self.ground_estimate(torso, yaw))
         else {
             return 0.0;
         };
@@ -78,11 +85,11 @@ impl FootholdMemory {
 
     /// The ground height under `torso` from both sides' footholds (finished and current),
     /// weighted by the inverse of each side's lateral distance.
-    fn ground_estimate(&self, left: [bool; 6], torso: [f64; 3], yaw: f64) -> Option<f64> {
+    fn ground_estimate(&self, torso: [f64; 3], yaw: f64) -> Option<f64> {
         let (s, c) = yaw.sin_cos();
         let (mut sum, mut wsum) = (0.0, 0.0);
         for (side, mem) in self.sides.iter().enumerate() {
-            let on_side = (0..6).filter(|&i| usize::from(!left[i]) == side);
+            let on_side = (0..6).filter(|&i| self.remembered[i] && usize::from(!self.left[i]) == side);
             let pts: Vec<[f64; 3]> =
                 mem.iter().copied().chain(on_side.filter_map(|i| self.current[i])).collect();
             // Footholds in the torso's frame: along the heading, and across it.
@@ -148,6 +155,7 @@ mod tests {
     use super::*;
 
     const LEFT: [bool; 6] = [true, true, true, false, false, false];
+    const CORNER: [bool; 6] = [true, false, true, true, false, true];
 
     fn soles(z: [f64; 6]) -> [[f64; 3]; 6] {
         let xy = [[0.18, 0.13], [0.0, 0.19], [-0.18, 0.13], [0.18, -0.13], [0.0, -0.19], [-0.18, -0.13]];
@@ -164,11 +172,11 @@ mod tests {
 
     #[test]
     fn flat_ground_asks_for_no_lift() {
-        let mut m = FootholdMemory::new(0.01);
+        let mut m = FootholdMemory::new(LEFT, CORNER, 0.01);
         let tripod = [true, false, true, false, true, false];
         for k in 0..20 {
             let stance = if k % 10 < 5 { tripod } else { tripod.map(|s| !s) };
-            let lift = m.update(stance, stance, LEFT, soles([0.0; 6]), [0.0, 0.0, 0.09], 0.0);
+            let lift = m.update(stance, stance, soles([0.0; 6]), [0.0, 0.0, 0.09], 0.0);
             assert!(lift.abs() < 1e-12, "step {k}: {lift}");
         }
     }
@@ -178,19 +186,14 @@ mod tests {
         // Both sides stood 6 mm up just behind and ahead of the torso; the tripod that stands
         // now is on a plane through 0 under it.
         let remembered = |y: f64| VecDeque::from([[-0.05, y, 0.006], [0.05, y, 0.006]]);
-        let mut m = FootholdMemory {
-            sides: [remembered(0.15), remembered(-0.15)],
-            current: [None; 6],
-            last: [None; 6],
-            max_lift: 1.0,
-        };
-        let mut feet = soles([0.0; 6]);
-        feet[4] = [0.3, -0.19, 0.0];
+        let sides = [remembered(0.15), remembered(-0.15)];
+        let mut m = FootholdMemory { sides, ..FootholdMemory::new(LEFT, CORNER, 1.0) };
+        let feet = soles([0.0; 6]);
         let tripod = [true, false, true, false, true, false];
-        let lift = m.clone().update(tripod, tripod, LEFT, feet, [0.0; 3], 0.0);
+        let lift = m.clone().update(tripod, tripod, feet, [0.0; 3], 0.0);
         assert!((lift - 0.006).abs() < 1e-12, "{lift}");
         m.max_lift = 0.004;
-        assert_eq!(m.update(tripod, tripod, LEFT, feet, [0.0; 3], 0.0), 0.004, "clamped");
+        assert_eq!(m.update(tripod, tripod, feet, [0.0; 3], 0.0), 0.004, "clamped");
     }
 
     #[test]

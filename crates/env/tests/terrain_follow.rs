@@ -40,7 +40,7 @@ fn following_the_remembered_ground_steadies_the_height_above_it() {
         assert!(follow < plain, "seed {seed}: {follow:.2} mm with following, {plain:.2} without");
         gain += (plain - follow) / 4.0;
     }
-    // Measured 0.49 mm on these seeds (0.12-0.93 mm per episode over seeds 1-8).
+    // Measured 0.59 mm on these seeds (0.14-0.96 mm per episode over seeds 1-8).
     assert!(gain > 0.3, "mean gain {gain:.2} mm");
 }
 
