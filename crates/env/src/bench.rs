@@ -19,9 +19,10 @@ pub struct SimBench {
     pub frame_skip: usize,
     /// Environment steps/s, one env on one thread.
     pub env_steps_per_s_1t: f64,
-    /// Environment steps/s, two envs on two threads.
+    /// Environment steps/s, two envs on two threads: the best of [`SCALING_REPEATS`] runs.
     pub env_steps_per_s_2t: f64,
-    /// Environment steps/s, two envs on one thread (the same work as the 2-thread run).
+    /// Environment steps/s, two envs on one thread (the same work as the 2-thread run): the best
+    /// of [`SCALING_REPEATS`] runs.
     pub env_steps_per_s_2envs_1t: f64,
     /// Bare `mj_step` physics steps/s on the same scene, one thread.
     pub bare_physics_steps_per_s_1t: f64,
@@ -29,13 +30,20 @@ pub struct SimBench {
     pub env_physics_steps_per_s_1t: f64,
     /// Env time over bare-loop time for the same physics steps (1 thread); 1.0 = no overhead.
     pub overhead_ratio: f64,
-    /// 2-thread over 1-thread throughput of the same 2-env batch.
+    /// 2-thread over 1-thread throughput of the same 2-env batch, best over best.
     pub scaling_2t: f64,
+    /// The same ratio for each of the [`SCALING_REPEATS`] back-to-back pairs of runs.
+    pub scaling_2t_runs: Vec<f64>,
     /// Rewriting the height field in place [ms] (an episode's terrain swap).
     pub hfield_swap_ms: f64,
     /// Generating a new terrain [ms].
     pub terrain_generate_ms: f64,
 }
+
+/// Pairs of (2 envs on 1 thread, 2 envs on 2 threads) runs. On a shared 2-core VM a single pair
+/// varied 1.5–2.0× between runs minutes apart; interference only ever slows a run, so the best
+/// of several estimates the machine's own speed (as `timeit` takes the minimum).
+pub const SCALING_REPEATS: usize = 5;
 
 fn gait_actions(env: &HexapodEnv, steps: usize) -> Result<Vec<[f32; 18]>, EnvError> {
     let gait = TripodGait::new(RobotSpec::jethexa(), TripodParams::default());
@@ -95,8 +103,12 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
     spec.generate(7)?;
     let terrain_generate_ms = t0.elapsed().as_secs_f64() * 1e3;
 
-    let two_1t = time_vec(&cfg, 2, 1, &acts)?;
-    let two_2t = time_vec(&cfg, 2, 2, &acts)?;
+    let mut runs = Vec::with_capacity(SCALING_REPEATS);
+    for _ in 0..SCALING_REPEATS {
+        runs.push((time_vec(&cfg, 2, 1, &acts)?, time_vec(&cfg, 2, 2, &acts)?));
+    }
+    let two_1t = runs.iter().map(|r| r.0).fold(0.0, f64::max);
+    let two_2t = runs.iter().map(|r| r.1).fold(0.0, f64::max);
     let phys = (steps * frame_skip) as f64;
     Ok(SimBench {
         steps,
@@ -108,6 +120,7 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
         env_physics_steps_per_s_1t: phys / env_s,
         overhead_ratio: env_s / bare_s,
         scaling_2t: two_2t / two_1t,
+        scaling_2t_runs: runs.iter().map(|r| r.1 / r.0).collect(),
         hfield_swap_ms,
         terrain_generate_ms,
     })
