@@ -240,4 +240,35 @@ mod tests {
             }
         }
     }
+
+    #[test]
+    fn a_lift_is_a_higher_body() {
+        let p = TripodParams::fast();
+        let g = TripodGait::new(RobotSpec::jethexa(), p.clone());
+        let higher =
+            TripodGait::new(RobotSpec::jethexa(), TripodParams { body_height: p.body_height + 0.007, ..p });
+        for i in 0..50 {
+            let t = i as f64 * 0.02;
+            let a = g.targets_lifted(t, 0.5, [1.0, -0.5], 0.007).expect("reachable");
+            let b = higher.targets_steered(t, 0.5, [1.0, -0.5]).expect("reachable");
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-12), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn one_tripod_stands_while_the_other_swings() {
+        let g = TripodGait::new(RobotSpec::jethexa(), TripodParams::fast());
+        for i in 0..50 {
+            let t = 0.013 + i as f64 * 0.02;
+            let s = g.stance(t, 0.0);
+            for (leg, spec) in g.spec.legs.iter().enumerate() {
+                let same = g.spec.legs.iter().position(|l| l.id.tripod() == spec.id.tripod()).expect("leg");
+                assert_eq!(s[leg], s[same], "t = {t}: a tripod's legs stand together");
+            }
+            assert_eq!(s.iter().filter(|&&x| x).count(), 3, "t = {t}");
+            // Phase 0.5 later the other tripod stands.
+            let later = g.stance(t + 0.5 * g.params.period, 0.0);
+            assert!(s.iter().zip(&later).all(|(a, b)| a != b), "t = {t}");
+        }
+    }
 }
