@@ -25,7 +25,9 @@ def row(d):
     last = [v for _, v in rets[-10:]]
     first = next((st for st, v in rets if v >= 1000), None)
     reward = env.get("reward", {})
-    extra = " + gait prior" if env.get("gait_prior", {}).get("enabled") else (
+    prior = env.get("gait_prior", {})
+    follow = " + terrain following" if prior.get("terrain_follow") else ""
+    extra = " + gait prior" + follow if prior.get("enabled") else (
         " + shaping" if any(reward.get(k, 0) > 0 for k in ["action_rate", "power", "vertical_velocity",
                                                            "lateral_velocity"]) else "")
     name = f"{cfg['algo'].upper()}{extra} seed {cfg['seed']} (`{d.name}`)"

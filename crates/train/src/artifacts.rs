@@ -76,9 +76,9 @@ pub fn read_eval_dir(dir: &Path, label: Option<String>) -> Result<EvalRun, Train
 }
 
 /// One training run's episode-return curve for Fig. 8, labelled with its algorithm (plus
-/// "+ gait prior" or "+ shaping" when it is not the paper's setup) and its seed (from
-/// `config.toml`). `None` for runs Fig. 8 does not compare: other tasks, and runs started from
-/// another run's agent (`init_from`), whose curves do not start from scratch.
+/// "+ gait prior", "+ gait prior + terrain following" or "+ shaping" when it is not the paper's
+/// setup) and its seed (from `config.toml`). `None` for runs Fig. 8 does not compare: other tasks,
+/// and runs started from another run's agent (`init_from`), whose curves do not start from scratch.
 pub fn read_training_curve(dir: &Path) -> Result<Option<(String, SeedCurve)>, TrainError> {
     let cfg = TrainConfig::load(&dir.join("config.toml"))?;
     if cfg.env.task != hexapod_env::TaskKind::Walk || cfg.init_from.is_some() {
@@ -99,6 +99,9 @@ pub fn read_training_curve(dir: &Path) -> Result<Option<(String, SeedCurve)>, Tr
         || r.lateral_velocity > 0.0;
     if cfg.env.gait_prior.enabled {
         label.push_str(" + gait prior");
+        if cfg.env.gait_prior.terrain_follow {
+            label.push_str(" + terrain following");
+        }
     } else if shaped || cfg.env.obs.prev_action {
         label.push_str(" + shaping");
     }
