@@ -168,11 +168,9 @@ impl HexapodEnv {
             height,
             phase0,
             reflex,
-            follow: gp.terrain_follow.then(|| {
-                let left = std::array::from_fn(|i| self.spec.legs[i].hip[1] > 0.0);
-                let corner = std::array::from_fn(|i| self.spec.legs[i].hip[0].abs() > 0.01);
-                (FootholdMemory::new(left, corner, gp.follow_max_lift), 0.0)
-            }),
+            follow: gp
+                .terrain_follow
+                .then(|| (FootholdMemory::for_robot(&self.spec, gp.follow_max_lift), 0.0)),
             rng,
         });
         self.observe(obs);
@@ -208,7 +206,7 @@ impl HexapodEnv {
         ep.height = info.pos[2] - info.ground_z;
         ep.prev_action.iter_mut().zip(action).for_each(|(p, a)| *p = a.clamp(-1.0, 1.0));
         let truncated = !terminated && ep.step >= self.max_steps;
-        self.follow_terrain();
+        self.follow_terrain(&info);
         self.observe(obs);
         Ok(StepResult { reward, terminated, truncated, info })
     }
@@ -239,20 +237,20 @@ impl HexapodEnv {
         Ok(self.amap.action_about(&self.action_centre()?, q))
     }
 
-    /// With terrain following: record the feet that stand now and set the next targets' lift.
-    fn follow_terrain(&mut self) {
+    /// With terrain following: record the feet that stand now and set the next targets' lift
+    /// (`info`: the state the step just reached).
+    fn follow_terrain(&mut self, info: &StepInfo) {
+        let dt = self.dt();
         let (Some(prior), Some(ep)) = (&self.prior, self.episode.as_mut()) else { return };
         let Some((memory, lift)) = ep.follow.as_mut() else { return };
-        let sim = &self.sim;
-        let r = self.spec.foot_radius;
-        let soles = sim.indices().foot_geoms.map(|g| {
-            let p = sim.data().geom_xpos()[g];
+        let (data, r) = (self.sim.data(), self.spec.foot_radius);
+        let soles = self.sim.indices().foot_geoms.map(|g| {
+            let p = data.geom_xpos()[g];
             [p[0], p[1], p[2] - r]
         });
-        let dt = self.substeps as f64 * sim.timestep();
         let stance = prior.stance(ep.step as f64 * dt, ep.phase0);
         let support = prior.stance((ep.step - 1) as f64 * dt, ep.phase0);
-        *lift = memory.update(stance, support, soles, sim.torso_pos(), rpy(sim.torso_quat())[2]);
+        *lift = memory.update(stance, support, soles, info.pos, info.rpy[2]);
     }
 
     /// Whether a step with these outcomes ends the episode as terminated.

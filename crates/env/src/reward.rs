@@ -9,8 +9,8 @@
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
 //! Extra shaping terms (action rate, mechanical power, vertical velocity, the rate of the torso's
-//! height above the ground, lateral velocity, a one-off termination penalty) exist for experiments; their weights default to zero, so the default
-//! reward is the paper's.
+//! height above the ground, lateral velocity, a one-off termination penalty) exist for
+//! experiments; their weights default to zero, so the default reward is the paper's.
 
 use serde::{Deserialize, Serialize};
 

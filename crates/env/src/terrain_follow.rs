@@ -15,6 +15,8 @@
 
 use std::collections::VecDeque;
 
+use hexapod_sim::robot::RobotSpec;
+
 /// Footholds kept per side: three gait cycles of the two corner legs of that side.
 const MEMORY: usize = 6;
 
@@ -38,6 +40,14 @@ pub struct FootholdMemory {
 }
 
 impl FootholdMemory {
+    /// An empty memory for `spec`'s legs: the corner legs (those not at the body's mid-length)
+    /// remember their footholds; the lift is clamped to ± `max_lift` [m].
+    pub fn for_robot(spec: &RobotSpec, max_lift: f64) -> Self {
+        let left = std::array::from_fn(|i| spec.legs[i].hip[1] > 0.0);
+        let corner = std::array::from_fn(|i| spec.legs[i].hip[0].abs() > 0.01);
+        Self::new(left, corner, max_lift)
+    }
+
     /// An empty memory for legs on the `left` (else right) whose `remembered` legs' footholds
     /// estimate the ground, with the lift clamped to ± `max_lift` [m].
     pub fn new(left: [bool; 6], remembered: [bool; 6], max_lift: f64) -> Self {

@@ -9,7 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::kinematics::{leg_ik, IkError};
-use crate::robot::RobotSpec;
+use crate::robot::{LegMount, RobotSpec};
 
 /// Parameters of the tripod gait.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -82,11 +82,16 @@ impl TripodParams {
     }
 }
 
+/// Whether a leg at gait phase `phase` ∈ [0, 1) stands: it swings during [0, 0.5).
+fn in_stance(phase: f64) -> bool {
+    phase >= 0.5
+}
+
 /// Foot offset (along the walking direction, up) of one leg at gait phase `phase` ∈ [0, 1),
 /// where the leg swings during [0, 0.5) and stands during [0.5, 1).
 fn foot_offset(phase: f64, stride: f64, step_height: f64) -> (f64, f64) {
     use std::f64::consts::PI;
-    if phase < 0.5 {
+    if !in_stance(phase) {
         let s = phase / 0.5;
         (-0.5 * stride * (PI * s).cos(), step_height * (PI * s).sin())
     } else {
@@ -134,11 +139,12 @@ impl TripodGait {
 
     /// Which legs stand (rather than swing) at time `t` of a gait whose cycle started at `phase0`.
     pub fn stance(&self, t: f64, phase0: f64) -> [bool; 6] {
-        let p = &self.params;
-        std::array::from_fn(|i| {
-            let tripod = self.spec.legs[i].id.tripod() as f64;
-            (t / p.period + phase0 + 0.5 * tripod).rem_euclid(1.0) >= 0.5
-        })
+        std::array::from_fn(|i| in_stance(self.leg_phase(&self.spec.legs[i], t, phase0)))
+    }
+
+    /// Gait phase ∈ [0, 1) of `leg` at `t`: tripod 1 runs half a cycle behind tripod 0.
+    fn leg_phase(&self, leg: &LegMount, t: f64, phase0: f64) -> f64 {
+        (t / self.params.period + phase0 + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0)
     }
 
     /// [`Self::targets_steered`] with the body raised by `lift` [m] above the gait's body height
@@ -154,7 +160,7 @@ impl TripodGait {
         let ramp = if p.ramp_time > 0.0 { (t / p.ramp_time).min(1.0) } else { 1.0 };
         let mut q = [0.0; 18];
         for (i, leg) in self.spec.legs.iter().enumerate() {
-            let phase = (t / p.period + phase0 + 0.5 * leg.id.tripod() as f64).rem_euclid(1.0);
+            let phase = self.leg_phase(leg, t, phase0);
             let side = if leg.hip[1] > 0.0 { stride_scale[0] } else { stride_scale[1] };
             let (dx, dz) = foot_offset(phase, p.stride * side * ramp, p.step_height * ramp);
             let (s, c) = leg.rest_yaw.sin_cos();

@@ -12,6 +12,7 @@
 use hexapod_env::gait_prior::GaitPriorConfig;
 use hexapod_env::terrain_follow::plane_at;
 use hexapod_env::{EnvConfig, TaskKind};
+use hexapod_eval::stats::{detrend_linear, std_pop};
 use hexapod_rl::export::ExportedPolicy;
 use hexapod_sim::gait::TripodParams;
 use hexapod_train::evaluate::{evaluate, Episode, PolicyController, PriorController, TripodController};
@@ -106,16 +107,5 @@ fn spreads(ep: &Episode) -> [f64; 5] {
             c.push(v);
         }
     }
-    cols.map(|c| 1000.0 * detrended_std(&t, &c))
-}
-
-/// Population std about the least-squares line in time, as the evaluator's vertical std.
-fn detrended_std(t: &[f64], v: &[f64]) -> f64 {
-    let n = t.len() as f64;
-    let (mt, mv) = (t.iter().sum::<f64>() / n, v.iter().sum::<f64>() / n);
-    let stt: f64 = t.iter().map(|a| (a - mt).powi(2)).sum();
-    let stv: f64 = t.iter().zip(v).map(|(a, b)| (a - mt) * (b - mv)).sum();
-    let slope = stv / stt;
-    let ss: f64 = t.iter().zip(v).map(|(a, b)| (b - mv - slope * (a - mt)).powi(2)).sum();
-    (ss / n).sqrt()
+    cols.map(|c| 1000.0 * std_pop(&detrend_linear(&t, &c)))
 }
