@@ -9,7 +9,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::kinematics::{leg_ik, IkError};
-use crate::robot::{LegMount, RobotSpec};
+use crate::robot::{LegId, LegMount, RobotSpec};
 
 /// Parameters of the tripod gait.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -27,6 +27,10 @@ pub struct TripodParams {
     pub stance_radius: f64,
     /// Time over which the stride ramps up from zero at the start [s]. Default 0.5.
     pub ramp_time: f64,
+    /// Depth the front feet reach below the stance plane early in stance, and come back from
+    /// [m]: a foot that meets no ground there goes all the way down, which its encoders see.
+    /// Default 0 (off).
+    pub reach: f64,
 }
 
 impl Default for TripodParams {
@@ -38,6 +42,7 @@ impl Default for TripodParams {
             body_height: 0.10,
             stance_radius: 0.12,
             ramp_time: 0.5,
+            reach: 0.0,
         }
     }
 }
@@ -72,6 +77,7 @@ impl TripodParams {
             ("body_height", self.body_height, 0.04, 0.18),
             ("stance_radius", self.stance_radius, 0.06, 0.19),
             ("ramp_time", self.ramp_time, 0.0, 10.0),
+            ("reach", self.reach, 0.0, 0.05),
         ];
         for (name, v, lo, hi) in checks {
             if !(lo..=hi).contains(&v) {
@@ -87,17 +93,27 @@ fn in_stance(phase: f64) -> bool {
     phase >= 0.5
 }
 
+/// Fraction of the stance phase over which a reaching foot goes down and comes back.
+pub const REACH_WINDOW: f64 = 0.4;
+
 /// Foot offset (along the walking direction, up) of one leg at gait phase `phase` ∈ [0, 1),
-/// where the leg swings during [0, 0.5) and stands during [0.5, 1).
-fn foot_offset(phase: f64, stride: f64, step_height: f64) -> (f64, f64) {
+/// where the leg swings during [0, 0.5) and stands during [0.5, 1); a reaching leg dips by
+/// `reach·sin(π u / REACH_WINDOW)` over the first [`REACH_WINDOW`] of its stance (u ∈ [0, 1)).
+fn foot_offset(phase: f64, stride: f64, step_height: f64, reach: f64) -> (f64, f64) {
     use std::f64::consts::PI;
     if !in_stance(phase) {
         let s = phase / 0.5;
         (-0.5 * stride * (PI * s).cos(), step_height * (PI * s).sin())
     } else {
         let s = (phase - 0.5) / 0.5;
-        (0.5 * stride - stride * s, 0.0)
+        let dip = if s < REACH_WINDOW { -reach * (PI * s / REACH_WINDOW).sin() } else { 0.0 };
+        (0.5 * stride - stride * s, dip)
     }
+}
+
+/// Whether `leg` is a front leg (the ones that reach).
+fn is_front(leg: &LegMount) -> bool {
+    matches!(leg.id, LegId::LeftFront | LegId::RightFront)
 }
 
 /// The tripod gait controller: time → 18 joint targets.
@@ -162,7 +178,8 @@ impl TripodGait {
         for (i, leg) in self.spec.legs.iter().enumerate() {
             let phase = self.leg_phase(leg, t, phase0);
             let side = if leg.hip[1] > 0.0 { stride_scale[0] } else { stride_scale[1] };
-            let (dx, dz) = foot_offset(phase, p.stride * side * ramp, p.step_height * ramp);
+            let reach = if is_front(leg) { p.reach * ramp } else { 0.0 };
+            let (dx, dz) = foot_offset(phase, p.stride * side * ramp, p.step_height * ramp, reach);
             let (s, c) = leg.rest_yaw.sin_cos();
             let target = [
                 leg.hip[0] + p.stance_radius * c + dx,
@@ -183,9 +200,9 @@ mod tests {
     fn foot_path_is_continuous_and_closed() {
         let (s, h) = (0.1, 0.02);
         let n = 1000;
-        let mut prev = foot_offset(0.0, s, h);
+        let mut prev = foot_offset(0.0, s, h, 0.0);
         for i in 1..=n {
-            let cur = foot_offset(i as f64 / n as f64 % 1.0, s, h);
+            let cur = foot_offset(i as f64 / n as f64 % 1.0, s, h, 0.01);
             assert!((cur.0 - prev.0).abs() < 2e-3 && (cur.1 - prev.1).abs() < 2e-3, "jump at {i}");
             prev = cur;
         }
@@ -193,15 +210,15 @@ mod tests {
 
     #[test]
     fn stance_moves_foot_backward_by_stride() {
-        let (a, _) = foot_offset(0.5, 0.1, 0.02);
-        let (b, z) = foot_offset(0.999_999, 0.1, 0.02);
+        let (a, _) = foot_offset(0.5, 0.1, 0.02, 0.0);
+        let (b, z) = foot_offset(0.999_999, 0.1, 0.02, 0.01);
         assert!((a - b - 0.1).abs() < 1e-5 && z == 0.0);
     }
 
     #[test]
     fn negative_stride_moves_the_stance_foot_forward() {
-        let (a, _) = foot_offset(0.5, -0.1, 0.02);
-        let (b, z) = foot_offset(0.999_999, -0.1, 0.02);
+        let (a, _) = foot_offset(0.5, -0.1, 0.02, 0.0);
+        let (b, z) = foot_offset(0.999_999, -0.1, 0.02, 0.0);
         assert!((b - a - 0.1).abs() < 1e-5 && z == 0.0);
     }
 
@@ -275,6 +292,30 @@ mod tests {
             // Phase 0.5 later the other tripod stands.
             let later = g.stance(t + 0.5 * g.params.period, 0.0);
             assert!(s.iter().zip(&later).all(|(a, b)| a != b), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn only_the_front_feet_reach_and_only_early_in_stance() {
+        use crate::kinematics::foot_position;
+        let spec = RobotSpec::jethexa();
+        let p = TripodParams { ramp_time: 0.0, ..TripodParams::short_step() };
+        let plain = TripodGait::new(spec.clone(), p.clone());
+        let reaching = TripodGait::new(spec.clone(), TripodParams { reach: 0.02, ..p.clone() });
+        for k in 0..40 {
+            let t = k as f64 * p.period / 40.0;
+            let (a, b) = (plain.targets(t).expect("ok"), reaching.targets(t).expect("ok"));
+            for (i, leg) in spec.legs.iter().enumerate() {
+                let q = |x: &[f64; 18]| [x[3 * i], x[3 * i + 1], x[3 * i + 2]];
+                let dz = foot_position(&spec, leg, q(&b))[2] - foot_position(&spec, leg, q(&a))[2];
+                let u = (plain.leg_phase(leg, t, 0.0) - 0.5) / 0.5;
+                let expected = if is_front(leg) && (0.0..REACH_WINDOW).contains(&u) {
+                    -0.02 * (std::f64::consts::PI * u / REACH_WINDOW).sin()
+                } else {
+                    0.0
+                };
+                assert!((dz - expected).abs() < 1e-9, "leg {i} t {t}: {dz} vs {expected}");
+            }
         }
     }
 }

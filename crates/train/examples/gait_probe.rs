@@ -19,6 +19,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         stride: a[4].parse()?,
         period: a[5].parse()?,
         step_height: a[6].parse()?,
+        // HEXAPOD_PROBE_REACH=0.03: the front feet reach 3 cm down early in stance.
+        reach: std::env::var("HEXAPOD_PROBE_REACH").map_or(Ok(0.0), |s| s.parse())?,
         ..TripodParams::fast()
     };
     gait.validate()?;
@@ -33,9 +35,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let (file, _) = evaluate(&cfg, &mut PriorController { name: "probe".into() }, seed, episodes)?;
     let get = |k: &str| file.summary.get(k).and_then(|x| x.sum.or(x.mean)).unwrap_or(f64::NAN);
-    let entry_episodes = file.episodes.iter().filter(|e| e.pit_entries > 0).count();
+    let entry_list: Vec<usize> =
+        file.episodes.iter().enumerate().filter(|(_, e)| e.pit_entries > 0).map(|(i, _)| i).collect();
+    let entry_episodes = entry_list.len();
     let line = serde_json::json!({
-        "task": a[1], "stride": gait.stride, "period": gait.period, "step_height": gait.step_height,
+        "task": a[1], "seed": seed, "entry_list": entry_list, "stride": gait.stride, "period": gait.period, "step_height": gait.step_height, "reach": gait.reach,
         "reflex": reflex, "success": get("success"), "pit_entries": get("pit_entries"),
         "entry_episodes": entry_episodes, "passed": get("passed_obstacle"), "falls": get("falls"),
         "speed_mps": get("mean_speed_mps"), "lateral_max_m": get("lateral_deviation_max_m"),
