@@ -24,6 +24,12 @@ pub struct SimBench {
     /// Environment steps/s, two envs on one thread (the same work as the 2-thread run): the best
     /// of [`SCALING_REPEATS`] runs.
     pub env_steps_per_s_2envs_1t: f64,
+    /// Environment steps/s, two envs each stepped by its own thread with no per-step hand-over
+    /// (what the machine gives two threads; a batched step also waits for the slower env): the
+    /// best of [`SCALING_REPEATS`] runs.
+    pub env_steps_per_s_2t_free: f64,
+    /// The vector env's 2-thread throughput over the free-running one, best over best.
+    pub sync_efficiency_2t: f64,
     /// Bare `mj_step` physics steps/s on the same scene, one thread.
     pub bare_physics_steps_per_s_1t: f64,
     /// Physics steps/s inside the env, one thread.
@@ -40,7 +46,7 @@ pub struct SimBench {
     pub terrain_generate_ms: f64,
 }
 
-/// Pairs of (2 envs on 1 thread, 2 envs on 2 threads) runs. On a shared 2-core VM a single pair
+/// Triples of (2 envs on 1 thread, 2 envs on 2 threads, 2 free-running threads) runs. On a shared 2-core VM a single pair
 /// varied 1.5–2.0× between runs minutes apart; interference only ever slows a run, so the best
 /// of several estimates the machine's own speed (as `timeit` takes the minimum).
 pub const SCALING_REPEATS: usize = 5;
@@ -66,6 +72,33 @@ fn time_vec(cfg: &EnvConfig, n: usize, threads: usize, acts: &[[f32; 18]]) -> Re
         v.step(a, &mut out)?;
     }
     Ok((acts.len() * n) as f64 / t0.elapsed().as_secs_f64())
+}
+
+/// Two envs, each stepped through `acts` by its own thread with no synchronisation between steps.
+fn time_free(cfg: &EnvConfig, acts: &[[f32; 18]]) -> Result<f64, EnvError> {
+    let mut envs = [HexapodEnv::new(cfg.clone())?, HexapodEnv::new(cfg.clone())?];
+    for (i, env) in envs.iter_mut().enumerate() {
+        env.reset(crate::vec_env::episode_seed(1, i, 0))?;
+    }
+    let t0 = Instant::now();
+    let results: Vec<Result<(), EnvError>> = std::thread::scope(|s| {
+        let handles: Vec<_> = envs
+            .iter_mut()
+            .map(|env| {
+                s.spawn(move || {
+                    let mut obs = vec![0.0; env.obs_dim()];
+                    acts.iter().try_for_each(|a| env.step_into(a, &mut obs).map(|_| ()))
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or(Err(EnvError::Worker("bench thread panicked".into()))))
+            .collect()
+    });
+    let secs = t0.elapsed().as_secs_f64();
+    results.into_iter().collect::<Result<(), _>>()?;
+    Ok((2 * acts.len()) as f64 / secs)
 }
 
 /// Run the benchmark for `steps` control steps per measurement.
@@ -105,10 +138,11 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
 
     let mut runs = Vec::with_capacity(SCALING_REPEATS);
     for _ in 0..SCALING_REPEATS {
-        runs.push((time_vec(&cfg, 2, 1, &acts)?, time_vec(&cfg, 2, 2, &acts)?));
+        runs.push((time_vec(&cfg, 2, 1, &acts)?, time_vec(&cfg, 2, 2, &acts)?, time_free(&cfg, &acts)?));
     }
     let two_1t = runs.iter().map(|r| r.0).fold(0.0, f64::max);
     let two_2t = runs.iter().map(|r| r.1).fold(0.0, f64::max);
+    let free_2t = runs.iter().map(|r| r.2).fold(0.0, f64::max);
     let phys = (steps * frame_skip) as f64;
     Ok(SimBench {
         steps,
@@ -116,6 +150,8 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
         env_steps_per_s_1t: steps as f64 / env_s,
         env_steps_per_s_2t: two_2t,
         env_steps_per_s_2envs_1t: two_1t,
+        env_steps_per_s_2t_free: free_2t,
+        sync_efficiency_2t: two_2t / free_2t,
         bare_physics_steps_per_s_1t: phys / bare_s,
         env_physics_steps_per_s_1t: phys / env_s,
         overhead_ratio: env_s / bare_s,

@@ -20,6 +20,7 @@ mod step;
 pub mod task;
 pub mod terrain_follow;
 pub mod vec_env;
+mod vec_worker;
 
 pub use config::EnvConfig;
 pub use env::HexapodEnv;
@@ -73,6 +74,9 @@ pub enum EnvError {
     /// A bad gait prior (parameter out of range, unreachable target).
     #[error("{0}")]
     Gait(String),
+    /// A vector-env worker thread died.
+    #[error("{0}")]
+    Worker(String),
     /// `step` before `reset`.
     #[error("step called before reset")]
     NotReset,

@@ -5,11 +5,10 @@
 //! Auto-reset: an env whose episode ended is reset inside the same call; `obs` then holds the
 //! new episode's first observation and `final_obs` the ended episode's last one.
 
-use rayon::prelude::*;
-
 use crate::config::EnvConfig;
 use crate::env::HexapodEnv;
 use crate::step::StepInfo;
+use crate::vec_worker::{Part, Worker};
 use crate::EnvError;
 
 /// SplitMix64 finaliser: decorrelates nearby integers.
@@ -42,92 +41,101 @@ pub struct VecStep {
     pub info: Vec<StepInfo>,
 }
 
-/// A batch of [`HexapodEnv`]s.
+/// A batch of [`HexapodEnv`]s: the calling thread steps the first slice of them, each worker
+/// thread one further slice ([`crate::vec_worker`]).
 pub struct VecEnv {
-    envs: Vec<HexapodEnv>,
-    episodes: Vec<u64>,
+    own: Part,
+    workers: Vec<Worker>,
+    obs_dim: usize,
     base_seed: u64,
-    pool: rayon::ThreadPool,
 }
 
 impl VecEnv {
-    /// `n` environments with the same config, stepped on `threads` threads.
+    /// `n` environments with the same config, stepped on `threads` threads (at most `n`).
     pub fn new(cfg: &EnvConfig, n: usize, threads: usize) -> Result<Self, EnvError> {
-        let envs = (0..n.max(1)).map(|_| HexapodEnv::new(cfg.clone())).collect::<Result<Vec<_>, _>>()?;
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.max(1))
-            .build()
-            .map_err(|e| EnvError::Sim(hexapod_sim::SimError::Load(format!("thread pool: {e}"))))?;
-        Ok(Self { episodes: vec![0; envs.len()], envs, base_seed: 0, pool })
+        let n = n.max(1);
+        let threads = threads.clamp(1, n);
+        let mut envs = (0..n).map(|_| HexapodEnv::new(cfg.clone())).collect::<Result<Vec<_>, _>>()?;
+        let obs_dim = envs[0].obs_dim();
+        // Contiguous slices, sizes differing by at most one.
+        let bounds: Vec<usize> = (0..=threads).map(|t| t * n / threads).collect();
+        let mut parts: Vec<Part> = Vec::with_capacity(threads);
+        for t in (0..threads).rev() {
+            parts.push(Part::new(envs.split_off(bounds[t]), bounds[t]));
+        }
+        parts.reverse();
+        let mut parts = parts.into_iter();
+        let own = parts.next().ok_or(EnvError::BatchSize { got: 0, envs: 0 })?;
+        let workers = parts.map(|p| Worker::spawn(p, obs_dim)).collect();
+        Ok(Self { own, workers, obs_dim, base_seed: 0 })
     }
 
     /// Number of environments.
     pub fn len(&self) -> usize {
-        self.envs.len()
+        self.own.envs.len() + self.workers.iter().map(Worker::len).sum::<usize>()
     }
 
     /// Always false (at least one env).
     pub fn is_empty(&self) -> bool {
-        self.envs.is_empty()
+        self.own.envs.is_empty()
     }
 
     /// Observation width.
     pub fn obs_dim(&self) -> usize {
-        self.envs[0].obs_dim()
+        self.obs_dim
     }
 
     /// The first env (layout, config, action map).
     pub fn first(&self) -> &HexapodEnv {
-        &self.envs[0]
+        &self.own.envs[0]
     }
 
     /// Reset all envs from `seed`; writes `[n, obs_dim]` into `obs`.
     pub fn reset(&mut self, seed: u64, obs: &mut [f32]) -> Result<(), EnvError> {
         self.base_seed = seed;
-        self.episodes.iter_mut().for_each(|e| *e = 0);
-        let d = self.obs_dim();
-        let base = self.base_seed;
-        let envs = &mut self.envs;
-        self.pool.install(|| {
-            envs.par_iter_mut()
-                .zip(obs.par_chunks_mut(d))
-                .enumerate()
-                .try_for_each(|(i, (env, o))| env.reset_into(episode_seed(base, i, 0), o))
-        })
+        for w in &self.workers {
+            w.start(seed, None)?;
+        }
+        let m = self.own.envs.len();
+        let mine = self.own.reset(seed, &mut obs[..m * self.obs_dim], self.obs_dim);
+        self.collect(obs, None)?;
+        mine
     }
 
     /// Step every env with its row of `actions` (`[n, 18]`), auto-resetting ended episodes.
     pub fn step(&mut self, actions: &[f32], out: &mut VecStep) -> Result<(), EnvError> {
-        let (n, d) = (self.len(), self.obs_dim());
+        let (n, d) = (self.len(), self.obs_dim);
         if actions.len() != n * 18 {
             return Err(EnvError::BatchSize { got: actions.len(), envs: n });
         }
         resize(out, n, d);
-        let base = self.base_seed;
-        let (envs, episodes) = (&mut self.envs, &mut self.episodes);
-        self.pool.install(|| {
-            envs.par_iter_mut()
-                .zip(episodes.par_iter_mut())
-                .zip(actions.par_chunks(18))
-                .zip(out.obs.par_chunks_mut(d).zip(out.final_obs.par_chunks_mut(d)))
-                .zip(out.reward.par_iter_mut().zip(out.info.par_iter_mut()))
-                .zip(out.terminated.par_iter_mut().zip(out.truncated.par_iter_mut()))
-                .enumerate()
-                .try_for_each(|(i, (((((env, ep), a), (o, fo)), (r, info)), (term, trunc)))| {
-                    let s = env.step_into(a, o)?;
-                    (*r, *info, *term, *trunc) = (s.reward as f32, s.info, s.terminated, s.truncated);
-                    if s.terminated || s.truncated {
-                        fo.copy_from_slice(o);
-                        *ep += 1;
-                        env.reset_into(episode_seed(base, i, *ep), o)?;
-                    }
-                    Ok(())
-                })
-        })
+        let mut at = self.own.envs.len();
+        for w in &self.workers {
+            w.start(self.base_seed, Some(&actions[at * 18..(at + w.len()) * 18]))?;
+            at += w.len();
+        }
+        let m = self.own.envs.len();
+        let r = self.own.step(self.base_seed, &actions[..m * 18], out, d);
+        let mut obs = std::mem::take(&mut out.obs);
+        let collected = self.collect(&mut obs, Some(out));
+        out.obs = obs;
+        r.and(collected)
+    }
+
+    /// Wait for every worker and copy its rows into `obs` (and `out`).
+    fn collect(&self, obs: &mut [f32], mut out: Option<&mut VecStep>) -> Result<(), EnvError> {
+        let mut at = self.own.envs.len();
+        let mut first_err = Ok(());
+        for w in &self.workers {
+            let r = w.finish(at, obs, out.as_deref_mut());
+            first_err = first_err.and(r);
+            at += w.len();
+        }
+        first_err
     }
 }
 
-fn resize(out: &mut VecStep, n: usize, d: usize) {
+pub(crate) fn resize(out: &mut VecStep, n: usize, d: usize) {
     out.obs.resize(n * d, 0.0);
     out.final_obs.resize(n * d, 0.0);
     out.reward.resize(n, 0.0);

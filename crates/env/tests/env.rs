@@ -55,28 +55,64 @@ fn observation_is_blind_to_absolute_position() {
     assert!((oc[0] - 1.0).abs() < 1e-3, "paper layout x = {}", oc[0]);
 }
 
-fn rollout(threads: usize) -> Vec<(Vec<f32>, Vec<f32>)> {
-    let mut v = VecEnv::new(&EnvConfig::default(), 3, threads).expect("vec env");
-    let mut obs = vec![0.0; 3 * v.obs_dim()];
+fn rollout(
+    cfg: &EnvConfig,
+    envs: usize,
+    threads: usize,
+    steps: usize,
+) -> Vec<(Vec<f32>, Vec<f32>, Vec<bool>)> {
+    let mut v = VecEnv::new(cfg, envs, threads).expect("vec env");
+    let mut obs = vec![0.0; envs * v.obs_dim()];
     v.reset(5, &mut obs).expect("reset");
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
     let mut out = VecStep::default();
-    let mut log = Vec::new();
-    for _ in 0..500 {
-        let a = random_actions(&mut rng, 3);
+    let mut log = vec![(obs, Vec::new(), Vec::new())];
+    for _ in 0..steps {
+        let a = random_actions(&mut rng, envs);
         v.step(&a, &mut out).expect("step");
-        log.push((out.obs.clone(), out.reward.clone()));
+        let ended = out.terminated.iter().zip(&out.truncated).map(|(a, b)| a | b).collect();
+        log.push((out.obs.clone(), out.reward.clone(), ended));
     }
     log
 }
 
-#[test]
-fn same_seed_same_actions_are_bit_identical_on_one_and_two_threads() {
-    let (a, b) = (rollout(1), rollout(2));
-    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+fn assert_bit_identical(a: &[(Vec<f32>, Vec<f32>, Vec<bool>)], b: &[(Vec<f32>, Vec<f32>, Vec<bool>)]) {
+    assert_eq!(a.len(), b.len());
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
         assert!(x.0.iter().zip(&y.0).all(|(p, q)| p.to_bits() == q.to_bits()), "obs differ at step {k}");
         assert!(x.1.iter().zip(&y.1).all(|(p, q)| p.to_bits() == q.to_bits()), "reward differs at step {k}");
+        assert_eq!(x.2, y.2, "episode ends differ at step {k}");
     }
+}
+
+#[test]
+fn same_seed_same_actions_are_bit_identical_on_one_and_two_threads() {
+    let cfg = EnvConfig::default();
+    assert_bit_identical(&rollout(&cfg, 3, 1, 500), &rollout(&cfg, 3, 2, 500));
+}
+
+/// Five envs on three threads split 1 + 2 + 2: the caller's slice and two workers, with 1 s
+/// episodes auto-resetting inside the workers.
+#[test]
+fn uneven_slices_on_three_threads_match_one_thread() {
+    let cfg = EnvConfig { episode_seconds: 1.0, ..Default::default() };
+    let one = rollout(&cfg, 5, 1, 120);
+    assert!(one.iter().any(|s| s.2.iter().skip(1).any(|&t| t)), "no episode ended in a worker's slice");
+    assert_bit_identical(&one, &rollout(&cfg, 5, 3, 120));
+}
+
+#[test]
+fn an_error_in_a_worker_slice_is_returned_and_the_batch_stays_usable() {
+    let mut v = VecEnv::new(&EnvConfig::default(), 2, 2).expect("vec env");
+    let mut obs = vec![0.0; 2 * v.obs_dim()];
+    v.reset(5, &mut obs).expect("reset");
+    let mut out = VecStep::default();
+    let mut a = vec![0.0f32; 2 * 18];
+    a[18 + 4] = f32::NAN;
+    assert!(matches!(v.step(&a, &mut out), Err(EnvError::NonFiniteAction { index: 4, .. })));
+    a[18 + 4] = 0.0;
+    v.step(&a, &mut out).expect("the next step works");
+    assert!(out.obs.iter().all(|x| x.is_finite()));
 }
 
 #[test]
