@@ -5,10 +5,10 @@
 //! counter for a short while and then parking, so a tight rollout loop hands work over in
 //! microseconds while a caller busy elsewhere (a PPO update) costs no CPU.
 //!
-//! Why not a rayon pool: one control step is ≈ 0.3 ms of physics, and on the 2-core VM waking
-//! the pool's parked worker for every step cost ≈ 0.15 ms: 2 threads gave 1.47–1.73× the
-//! throughput of 1, against 1.57–2.1× for two free-running threads (docs/experiments.md,
-//! session 8).
+//! Why not a rayon pool: one env's control step is ≈ 0.33 ms, and on the 2-core VM
+//! the pool's hand-over cost 40–70 µs per batched step at two threads and ≈ 0.1 ms at one
+//! (a one-thread pool still runs the work on its own thread): 13–17 % of the throughput
+//! (docs/experiments.md, session 8).
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
