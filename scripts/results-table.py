@@ -39,7 +39,7 @@ def main(root):
     for task in ["walk", "avoid-pit", "avoid-slope"]:
         rows = [(pathlib.Path(root) / f"{task}_{c}" / "eval.json", n) for c, n in
                 [("policy", "SAC (shipped)"), ("tripod", "tripod gait (fast)"),
-                 ("reflex", "pit reflex (scripted, short steps)")]]
+                 ("reflex", "pit reflex (scripted, brisk steps)")]]
         rows.insert(1, (controls / f"{task}_policy_on_walk" / "eval.json", "SAC (shipped), no obstacle (control)"))
         for f, name in rows:
             if not f.is_file():

@@ -13,7 +13,7 @@ supported step in 20, 8, 2 and 1 of the 40 bare-ground validation episodes.
     cargo run --release -p hexapod-train --example reach_probe -- $t ${s}000000000 20 0 > DIR/$t-$s.csv
   done; done
   python3 scripts/void-detector.py DIR
-(walk 4 and 5 are not needed.) Needs numpy.
+(walk 4 and 5 are not needed.) Needs numpy (pinned in bench/requirements.txt).
 """
 import sys
 

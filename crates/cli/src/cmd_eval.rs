@@ -20,7 +20,7 @@ pub struct EvalArgs {
     pub task: String,
     /// `policy`, `tripod` or `reflex`.
     pub controller: String,
-    /// Gait preset of the scripted controllers; `None`: `fast` for the tripod, `short` for the
+    /// Gait preset of the scripted controllers; `None`: `fast` for the tripod, `brisk` for the
     /// reflex (the gait each is reported with).
     pub preset: Option<String>,
     /// Episodes.
@@ -86,9 +86,10 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         }
         "reflex" => {
             // The tripod steered by the pit reflex, with a zero residual (so the action ranges
-            // do not matter). Its default gait takes short steps, so that a foot stands well
-            // inside the pit's approach ring before the rim (docs/experiments.md, session 6).
-            let preset = a.preset.as_deref().unwrap_or("short");
+            // do not matter). Its default gait is the shipped pit policy's: short, quick steps, so
+            // that a foot stands well inside the pit's approach ring before the rim
+            // (docs/experiments.md, sessions 6 and 8).
+            let preset = a.preset.as_deref().unwrap_or("brisk");
             let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {
                 task,

@@ -14,7 +14,8 @@ pub fn preset(name: &str) -> Result<TripodParams> {
         "stock" => Ok(TripodParams::default()),
         "fast" => Ok(TripodParams::fast()),
         "short" => Ok(TripodParams::short_step()),
-        other => Err(anyhow!("unknown gait preset `{other}` (expected stock, fast or short)")),
+        "brisk" => Ok(TripodParams::brisk()),
+        other => Err(anyhow!("unknown gait preset `{other}` (expected stock, fast, short or brisk)")),
     }
 }
 

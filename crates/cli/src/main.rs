@@ -93,8 +93,8 @@ enum Command {
         /// policy, tripod (open-loop gait) or reflex (scripted pit reflex).
         #[arg(long, default_value = "policy")]
         controller: String,
-        /// Gait preset (stock, fast or short) for --controller tripod (default fast) or reflex
-        /// (default short).
+        /// Gait preset (stock, fast, short or brisk) for --controller tripod (default fast) or
+        /// reflex (default brisk).
         #[arg(long)]
         preset: Option<String>,
         /// Number of episodes.
@@ -130,7 +130,8 @@ enum Command {
         /// Duration [s].
         #[arg(long, default_value_t = 10.0)]
         seconds: f64,
-        /// Gait preset: stock (40 mm stride), fast (aimed at 0.4 m/s) or short (fast in shorter steps).
+        /// Gait preset: stock (40 mm stride), fast (aimed at 0.4 m/s), short (fast in shorter steps)
+        /// or brisk (shorter and quicker still).
         #[arg(long, default_value = "stock")]
         preset: String,
         /// Override a gait parameter, e.g. --set stride=0.06 (repeatable).

@@ -175,9 +175,9 @@ fn reflex_eval_defaults_to_the_short_gait_and_names_it() {
             serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
         (v["policy"].as_str().unwrap_or_default().to_string(), v["episodes"][0]["distance_m"].as_f64())
     };
-    let (default, short, fast) = (run(None), run(Some("short")), run(Some("fast")));
-    assert_eq!(default, short, "the default is the short gait");
-    assert!(default.0.contains("short") && fast.0.contains("fast"), "{default:?} {fast:?}");
+    let (default, brisk, fast) = (run(None), run(Some("brisk")), run(Some("fast")));
+    assert_eq!(default, brisk, "the default is the brisk gait");
+    assert!(default.0.contains("brisk") && fast.0.contains("fast"), "{default:?} {fast:?}");
     assert_ne!(default.1, fast.1, "the preset changes the walk");
     assert_clean_error(&hexapod(&["eval", "--controller", "reflex", "--preset", "bogus"]), "bogus");
     let _ = std::fs::remove_dir_all(&d);

@@ -154,14 +154,14 @@ fn the_reflex_triggers_on_the_pit_and_not_on_bare_ground() {
     }
 }
 
-/// Why the reflex walks the `short` preset: a foot's step over the ground (the distance between
-/// two footholds) must be well under the pit's 0.25 m approach ring: with steps of L the deepest
-/// foothold on the ring before the rim is at least 0.25 − L in, where the body tilts (8 cm for
-/// the short preset, 3 cm for the fast one). Measured on perlin ground: the left
-/// front foot's position at mid-stance, one gait cycle apart, from 1.5 s on (after the ramp).
-/// (Measured: fast 0.221 m, short 0.168 m.)
+/// Why the reflex walks the `short` and now the `brisk` preset: a foot's step over the ground (the
+/// distance between two footholds) must be well under the pit's 0.25 m approach ring: with steps
+/// of L the deepest foothold on the ring before the rim is at least 0.25 − L in, where the body
+/// tilts (12 cm for the brisk preset, 8 cm for the short one, 3 cm for the fast one). Measured on
+/// perlin ground: the left front foot's position at mid-stance, one gait cycle apart, from 1.5 s
+/// on (after the ramp). (Measured: fast 0.221 m, short 0.168 m, brisk 0.134 m.)
 #[test]
-fn the_short_preset_steps_well_inside_the_approach_ring() {
+fn the_short_presets_step_well_inside_the_approach_ring() {
     let step_length = |gait: TripodParams| {
         let period = gait.period;
         let cfg = EnvConfig {
@@ -187,6 +187,8 @@ fn the_short_preset_steps_well_inside_the_approach_ring() {
         steps.iter().sum::<f64>() / steps.len() as f64
     };
     let (fast, short) = (step_length(TripodParams::fast()), step_length(TripodParams::short_step()));
+    let brisk = step_length(TripodParams::brisk());
     assert!(fast > 0.2, "fast steps {fast:.3} m");
     assert!(short < 0.18, "short steps {short:.3} m");
+    assert!(brisk < 0.15, "brisk steps {brisk:.3} m");
 }

@@ -63,6 +63,13 @@ impl TripodParams {
         Self { stride: 0.096, step_height: 0.02, period: 0.4, ..Self::fast() }
     }
 
+    /// The same stride rate in still shorter, quicker steps (stride 80 mm, period 0.333 s, step
+    /// 20 mm): the pit reflex's gait since session 8. On 280 pit episodes the reflex alone put a
+    /// foot over the rim in 5 of them, against 14 with [`Self::short_step`] (docs/experiments.md).
+    pub fn brisk() -> Self {
+        Self { stride: 0.08, period: 0.333, ..Self::short_step() }
+    }
+
     /// Nominal forward speed [m/s] = 2·stride / period.
     pub fn nominal_speed(&self) -> f64 {
         2.0 * self.stride / self.period
@@ -256,7 +263,9 @@ mod tests {
 
     #[test]
     fn every_preset_is_reachable() {
-        for p in [TripodParams::default(), TripodParams::fast(), TripodParams::short_step()] {
+        for p in
+            [TripodParams::default(), TripodParams::fast(), TripodParams::short_step(), TripodParams::brisk()]
+        {
             let g = TripodGait::new(RobotSpec::jethexa(), p);
             for i in 0..100 {
                 g.targets(i as f64 * 0.01).expect("reachable");

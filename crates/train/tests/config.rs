@@ -20,7 +20,7 @@ fn every_config_in_configs_parses_and_validates() {
             n += 1;
         }
     }
-    assert_eq!(n, 28, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, and the shipped walk recipe");
+    assert_eq!(n, 29, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, and the shipped walk and pit recipes");
 }
 
 fn err(text: &str) -> String {
