@@ -118,16 +118,34 @@ impl ReplayBuffer {
     }
 }
 
+/// Per-transition tensors of the buffer: name, width, storage.
+type Columns<'a> = [(&'static str, usize, &'a [f32]); 6];
+
+impl ReplayBuffer {
+    fn columns(&self) -> Columns<'_> {
+        let (o, a) = (self.obs_dim, self.act_dim);
+        [
+            ("replay.obs", o, &self.obs),
+            ("replay.act", a, &self.act),
+            ("replay.rew", 1, &self.rew),
+            ("replay.next_obs", o, &self.next_obs),
+            ("replay.terminated", 1, &self.terminated),
+            ("replay.truncated", 1, &self.truncated),
+        ]
+    }
+}
+
+/// Only the `len` filled rows are saved (rows `len..` are never sampled): a 20k-step run's
+/// checkpoint no longer carries a 1M-row buffer of zeros (616 MB). Checkpoints written before
+/// session 8 hold all `capacity` rows and still load.
 impl crate::checkpoint::Checkpoint for ReplayBuffer {
     fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
-        let (c, o, a) = (self.capacity, self.obs_dim, self.act_dim);
-        w.u64("replay.state", &[c as u64, o as u64, a as u64, self.pos as u64, self.len as u64]);
-        w.f32("replay.obs", vec![c, o], &self.obs);
-        w.f32("replay.act", vec![c, a], &self.act);
-        w.f32("replay.rew", vec![c], &self.rew);
-        w.f32("replay.next_obs", vec![c, o], &self.next_obs);
-        w.f32("replay.terminated", vec![c], &self.terminated);
-        w.f32("replay.truncated", vec![c], &self.truncated);
+        let (c, o, a, n) = (self.capacity, self.obs_dim, self.act_dim, self.len);
+        w.u64("replay.state", &[c as u64, o as u64, a as u64, self.pos as u64, n as u64]);
+        for (name, width, data) in self.columns() {
+            let shape = if width == 1 { vec![n] } else { vec![n, width] };
+            w.f32(name, shape, &data[..n * width]);
+        }
     }
 
     fn load(
@@ -143,13 +161,24 @@ impl crate::checkpoint::Checkpoint for ReplayBuffer {
                 found: format!("{st:?}"),
             });
         }
-        r.f32("replay.obs", &[c, o], &mut self.obs)?;
-        r.f32("replay.act", &[c, a], &mut self.act)?;
-        r.f32("replay.rew", &[c], &mut self.rew)?;
-        r.f32("replay.next_obs", &[c, o], &mut self.next_obs)?;
-        r.f32("replay.terminated", &[c], &mut self.terminated)?;
-        r.f32("replay.truncated", &[c], &mut self.truncated)?;
-        (self.pos, self.len) = (st[3] as usize, st[4] as usize);
+        let n = st[4] as usize;
+        let shape = |rows: usize, width: usize| if width == 1 { vec![rows] } else { vec![rows, width] };
+        let widths: Vec<(&'static str, usize)> = self.columns().iter().map(|(k, w, _)| (*k, *w)).collect();
+        let bufs = [
+            &mut self.obs,
+            &mut self.act,
+            &mut self.rew,
+            &mut self.next_obs,
+            &mut self.terminated,
+            &mut self.truncated,
+        ];
+        for ((name, width), buf) in widths.into_iter().zip(bufs) {
+            buf.fill(0.0);
+            if r.f32(name, &shape(n, width), &mut buf[..n * width]).is_err() {
+                r.f32(name, &shape(c, width), buf)?;
+            }
+        }
+        (self.pos, self.len) = (st[3] as usize, n);
         Ok(())
     }
 }

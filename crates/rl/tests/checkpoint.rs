@@ -21,9 +21,13 @@ fn sac_config() -> SacConfig {
 }
 
 fn random_replay() -> ReplayBuffer {
+    filled_replay(500, 500)
+}
+
+fn filled_replay(capacity: usize, n: usize) -> ReplayBuffer {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
-    let mut rb = ReplayBuffer::new(500, O, A);
-    for i in 0..500 {
+    let mut rb = ReplayBuffer::new(capacity, O, A);
+    for i in 0..n {
         let o: Vec<f32> = (0..O).map(|_| rng.gen_range(-1.0..1.0)).collect();
         let a: Vec<f32> = (0..A).map(|_| rng.gen_range(-1.0..1.0)).collect();
         let n: Vec<f32> = (0..O).map(|_| rng.gen_range(-1.0..1.0)).collect();
@@ -107,6 +111,45 @@ fn sac_save_load_continue_equals_uninterrupted() {
     assert_eq!(resumed.critics.q[0].net.params, straight.critics.q[0].net.params);
     assert_eq!(resumed.critics.q[0].opt, straight.critics.q[0].opt);
     assert_eq!(resumed.log_alpha, straight.log_alpha);
+    std::fs::remove_file(&path).ok();
+}
+
+/// A partly filled buffer saves only its filled rows, and loads back equal; so does a checkpoint
+/// in the format before session 8, which held every row of the capacity.
+#[test]
+fn a_partly_filled_buffer_saves_only_its_rows_and_old_checkpoints_still_load() {
+    use hexapod_rl::checkpoint::{Checkpoint, TensorReader, TensorWriter};
+    let rb = filled_replay(10_000, 300);
+    let path = tmp("partial");
+    save(&path, &[&rb], HashMap::new()).expect("save");
+    let size = std::fs::metadata(&path).expect("size").len() as usize;
+    let row_bytes = 4 * (2 * O + A + 3);
+    assert!(size < 400 * row_bytes, "{size} bytes for 300 rows of {row_bytes}");
+    let mut back = ReplayBuffer::new(10_000, O, A);
+    load(&path, &mut [&mut back]).expect("load");
+    assert_eq!(back, rb);
+
+    struct Old<'a>(&'a ReplayBuffer);
+    impl Checkpoint for Old<'_> {
+        fn save(&self, w: &mut TensorWriter) {
+            let b = self.0;
+            let (c, o, a) = (b.capacity, b.obs_dim, b.act_dim);
+            w.u64("replay.state", &[c as u64, o as u64, a as u64, b.pos as u64, b.len as u64]);
+            w.f32("replay.obs", vec![c, o], &b.obs);
+            w.f32("replay.act", vec![c, a], &b.act);
+            w.f32("replay.rew", vec![c], &b.rew);
+            w.f32("replay.next_obs", vec![c, o], &b.next_obs);
+            w.f32("replay.terminated", vec![c], &b.terminated);
+            w.f32("replay.truncated", vec![c], &b.truncated);
+        }
+        fn load(&mut self, _: &TensorReader<'_>) -> Result<(), CheckpointError> {
+            unreachable!("write-only")
+        }
+    }
+    save(&path, &[&Old(&rb)], HashMap::new()).expect("save old format");
+    let mut old = filled_replay(10_000, 900); // stale rows beyond 300 must be cleared
+    load(&path, &mut [&mut old]).expect("load old format");
+    assert_eq!(old, rb);
     std::fs::remove_file(&path).ok();
 }
 
