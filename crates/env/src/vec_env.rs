@@ -8,7 +8,7 @@
 use crate::config::EnvConfig;
 use crate::env::HexapodEnv;
 use crate::step::StepInfo;
-use crate::vec_worker::{Part, Worker};
+use crate::vec_worker::{Part, Rows, Worker};
 use crate::EnvError;
 
 /// SplitMix64 finaliser: decorrelates nearby integers.
@@ -55,18 +55,15 @@ impl VecEnv {
     pub fn new(cfg: &EnvConfig, n: usize, threads: usize) -> Result<Self, EnvError> {
         let n = n.max(1);
         let threads = threads.clamp(1, n);
-        let mut envs = (0..n).map(|_| HexapodEnv::new(cfg.clone())).collect::<Result<Vec<_>, _>>()?;
+        let envs = (0..n).map(|_| HexapodEnv::new(cfg.clone())).collect::<Result<Vec<_>, _>>()?;
         let obs_dim = envs[0].obs_dim();
-        // Contiguous slices, sizes differing by at most one.
+        // Contiguous slices, sizes differing by at most one: thread t owns envs bounds[t]..bounds[t + 1].
         let bounds: Vec<usize> = (0..=threads).map(|t| t * n / threads).collect();
-        let mut parts: Vec<Part> = Vec::with_capacity(threads);
-        for t in (0..threads).rev() {
-            parts.push(Part::new(envs.split_off(bounds[t]), bounds[t]));
-        }
-        parts.reverse();
-        let mut parts = parts.into_iter();
-        let own = parts.next().ok_or(EnvError::BatchSize { got: 0, envs: 0 })?;
-        let workers = parts.map(|p| Worker::spawn(p, obs_dim)).collect();
+        let mut rest = envs.into_iter();
+        let mut slice =
+            |t: usize| Part::new(rest.by_ref().take(bounds[t + 1] - bounds[t]).collect(), bounds[t]);
+        let own = slice(0);
+        let workers = (1..threads).map(|t| Worker::spawn(slice(t), obs_dim)).collect();
         Ok(Self { own, workers, obs_dim, base_seed: 0 })
     }
 
@@ -98,7 +95,7 @@ impl VecEnv {
         }
         let m = self.own.envs.len();
         let mine = self.own.reset(seed, &mut obs[..m * self.obs_dim], self.obs_dim);
-        self.collect(obs, None)?;
+        self.collect(Rows::Obs(obs))?;
         mine
     }
 
@@ -116,19 +113,15 @@ impl VecEnv {
         }
         let m = self.own.envs.len();
         let r = self.own.step(self.base_seed, &actions[..m * 18], out, d);
-        let mut obs = std::mem::take(&mut out.obs);
-        let collected = self.collect(&mut obs, Some(out));
-        out.obs = obs;
-        r.and(collected)
+        r.and(self.collect(Rows::Step(out)))
     }
 
-    /// Wait for every worker and copy its rows into `obs` (and `out`).
-    fn collect(&self, obs: &mut [f32], mut out: Option<&mut VecStep>) -> Result<(), EnvError> {
+    /// Wait for every worker (all of them, even after an error) and copy its rows into `into`.
+    fn collect(&self, mut into: Rows<'_>) -> Result<(), EnvError> {
         let mut at = self.own.envs.len();
         let mut first_err = Ok(());
         for w in &self.workers {
-            let r = w.finish(at, obs, out.as_deref_mut());
-            first_err = first_err.and(r);
+            first_err = first_err.and(w.finish(at, &mut into));
             at += w.len();
         }
         first_err

@@ -67,6 +67,12 @@ impl Part {
     }
 }
 
+/// Where a worker's results go: the observations of a reset, or every output of a step.
+pub(crate) enum Rows<'a> {
+    Obs(&'a mut [f32]),
+    Step(&'a mut VecStep),
+}
+
 /// What a worker is asked to do.
 #[derive(Debug, Clone, Copy)]
 enum Command {
@@ -137,14 +143,9 @@ impl Worker {
         Ok(())
     }
 
-    /// Wait for the command handed over by [`Self::start`]; copy its observations (and, for a
-    /// step, the rest of its outputs) into rows `at..at + len` of `obs` / `out`.
-    pub(crate) fn finish(
-        &self,
-        at: usize,
-        obs: &mut [f32],
-        out: Option<&mut VecStep>,
-    ) -> Result<(), EnvError> {
+    /// Wait for the command handed over by [`Self::start`]; copy its rows into rows
+    /// `at..at + len` of `into`.
+    pub(crate) fn finish(&self, at: usize, into: &mut Rows<'_>) -> Result<(), EnvError> {
         let epoch = self.shared.epoch.load(Ordering::SeqCst);
         let t0 = Instant::now();
         while self.shared.done.load(Ordering::Acquire) != epoch {
@@ -159,15 +160,19 @@ impl Worker {
         }
         let mut slot = self.lock()?;
         std::mem::replace(&mut slot.result, Ok(()))?;
-        let (n, d) = (self.len, slot.out.obs.len() / self.len);
-        obs[at * d..(at + n) * d].copy_from_slice(&slot.out.obs);
-        if let Some(out) = out {
-            let o = &slot.out;
-            out.final_obs[at * d..(at + n) * d].copy_from_slice(&o.final_obs);
-            out.reward[at..at + n].copy_from_slice(&o.reward);
-            out.terminated[at..at + n].copy_from_slice(&o.terminated);
-            out.truncated[at..at + n].copy_from_slice(&o.truncated);
-            out.info[at..at + n].clone_from_slice(&o.info);
+        let (n, o) = (self.len, &slot.out);
+        let d = o.obs.len() / n;
+        let (rows, flat) = (at..at + n, at * d..(at + n) * d);
+        match into {
+            Rows::Obs(obs) => obs[flat].copy_from_slice(&o.obs),
+            Rows::Step(out) => {
+                out.obs[flat.clone()].copy_from_slice(&o.obs);
+                out.final_obs[flat].copy_from_slice(&o.final_obs);
+                out.reward[rows.clone()].copy_from_slice(&o.reward);
+                out.terminated[rows.clone()].copy_from_slice(&o.terminated);
+                out.truncated[rows.clone()].copy_from_slice(&o.truncated);
+                out.info[rows].clone_from_slice(&o.info);
+            }
         }
         Ok(())
     }

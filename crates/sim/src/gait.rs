@@ -101,7 +101,7 @@ fn in_stance(phase: f64) -> bool {
 }
 
 /// Fraction of the stance phase over which a reaching foot goes down and comes back.
-pub const REACH_WINDOW: f64 = 0.4;
+const REACH_WINDOW: f64 = 0.4;
 
 /// Foot offset (along the walking direction, up) of one leg at gait phase `phase` ∈ [0, 1),
 /// where the leg swings during [0, 0.5) and stands during [0.5, 1); a reaching leg dips by
