@@ -44,7 +44,7 @@ impl ActionMap {
     /// Joint targets [rad] for action `a` around `centre` [rad].
     pub fn targets_about(&self, centre: &[f64; 18], a: &[f32]) -> Result<[f64; 18], EnvError> {
         if a.len() != 18 {
-            return Err(EnvError::ActionSize { got: a.len() });
+            return Err(EnvError::ActionSize { got: a.len(), expected: 18 });
         }
         let mut q = [0.0; 18];
         for j in 0..18 {

@@ -4,6 +4,7 @@
 use hexapod_terrain::TerrainSpec;
 use serde::{Deserialize, Serialize};
 
+use crate::curriculum::Curriculum;
 use crate::gait_prior::GaitPriorConfig;
 use crate::reward::RewardWeights;
 use crate::task::TaskKind;
@@ -18,6 +19,10 @@ pub enum VelocityMode {
     Forward,
     /// Horizontal speed |v_xy| in any direction (a hexapod can side-step around a pit).
     Horizontal,
+    /// Velocity towards a goal `goal_distance` ahead of the spawn along the start heading, and
+    /// the heading penalty (eq. 16) taken against the bearing to it: progress on the way round
+    /// an obstacle still pays, so a detour is worth more than a fall (eq. 14 makes it worth less).
+    Goal,
 }
 
 /// Observation options (layout in [`crate::obs`]).
@@ -38,6 +43,9 @@ pub struct ObsConfig {
     /// Gaussian sensor noise, standard deviation per group, in the group's own units before
     /// scaling. All 0 by default.
     pub noise: NoiseConfig,
+    /// Append the privileged slices (`contacts`, `terrain_scan`, `obstacle`, group
+    /// "privileged"; `crate::privileged`) for an asymmetric critic. Default false.
+    pub privileged: bool,
 }
 
 impl Default for ObsConfig {
@@ -49,6 +57,7 @@ impl Default for ObsConfig {
             ang_vel_scale: 0.25,
             joint_vel_scale: 0.1,
             noise: NoiseConfig::default(),
+            privileged: false,
         }
     }
 }
@@ -122,6 +131,11 @@ pub struct EnvConfig {
     pub v_target: f64,
     /// Velocity entering eq. 15. Default forward.
     pub velocity: VelocityMode,
+    /// Distance of the goal ahead of the spawn along the start heading, with `velocity = "goal"`
+    /// [m]. Default 6 (beyond the 4 m a 10-s episode covers at 0.4 m/s, so it is never reached).
+    pub goal_distance: f64,
+    /// Per-episode draw of the task (terrain kind) from weights; all zero (default) → `task`.
+    pub curriculum: Curriculum,
     /// Control rate [Hz]. Default 50 (the stock robot's loop).
     pub control_hz: f64,
     /// Episode length [s]; `truncated` after it. Default 10 (500 control steps).
@@ -156,6 +170,8 @@ impl Default for EnvConfig {
             terrain: None,
             v_target: 0.4,
             velocity: VelocityMode::Forward,
+            goal_distance: 6.0,
+            curriculum: Curriculum::default(),
             control_hz: 50.0,
             episode_seconds: 10.0,
             settle_steps: 10,
@@ -177,6 +193,7 @@ impl EnvConfig {
         let n = &self.obs.noise;
         let checks = [
             ("v_target", self.v_target, 0.0, 2.0),
+            ("goal_distance", self.goal_distance, 0.5, 100.0),
             ("control_hz", self.control_hz, 1.0, 500.0),
             ("episode_seconds", self.episode_seconds, 0.02, 3600.0),
             ("spawn_yaw", self.spawn_yaw, 0.0, std::f64::consts::PI),
@@ -199,6 +216,6 @@ impl EnvConfig {
                 return Err(crate::EnvError::Config { field, value: v, lo, hi });
             }
         }
-        Ok(())
+        self.curriculum.validate()
     }
 }

@@ -14,8 +14,10 @@ use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
 use crate::gait_prior::GaitPrior;
 use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
+use crate::privileged::{write_privileged, BodyState, PRIVILEGED_DIM};
 use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
+use crate::steer::{SteerCommand, STEER_DIMS};
 use crate::step::{Step, StepInfo, StepResult};
 use crate::task::{TaskKind, HFIELD_RANGE};
 use crate::terrain_follow::FootholdMemory;
@@ -25,7 +27,14 @@ use crate::EnvError;
 struct Episode {
     step: usize,
     yaw0: f64,
-    prev_action: [f32; 18],
+    /// The task this episode's terrain was drawn for (the config's, or the curriculum's draw).
+    task: TaskKind,
+    /// World (x, y) of the goal with `velocity = "goal"` [m].
+    goal: [f64; 2],
+    /// The filtered steering command (with `gait_prior.steer`).
+    steer: SteerCommand,
+    /// The previous action; the first `act_dim` entries are used.
+    prev_action: [f32; 18 + STEER_DIMS],
     prev_targets: [f64; 18],
     /// Torso height above the ground under it at the last measurement [m].
     height: f64,
@@ -48,7 +57,7 @@ pub struct HexapodEnv {
     sim: Sim,
     terrain_spec: TerrainSpec,
     terrain: Terrain,
-    w_obstacle: f64,
+    act_dim: usize,
     substeps: usize,
     max_steps: usize,
     episode: Option<Episode>,
@@ -67,11 +76,12 @@ impl HexapodEnv {
         let neutral = neutral_pose(&spec).map_err(hexapod_sim::SimError::from)?;
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
         let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
+        let act_dim = if cfg.gait_prior.steer.enabled { 18 + STEER_DIMS } else { 18 };
         Ok(Self {
-            layout: ObsLayout::new(&cfg.obs, prior.is_some(), cfg.gait_prior.reflex),
+            layout: ObsLayout::new(&cfg.obs, prior.is_some(), cfg.gait_prior.reflex, act_dim),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
             prior,
-            w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
+            act_dim,
             max_steps: (cfg.episode_seconds * cfg.control_hz).round() as usize,
             spec,
             cfg,
@@ -91,6 +101,11 @@ impl HexapodEnv {
     /// Observation width.
     pub fn obs_dim(&self) -> usize {
         self.layout.dim
+    }
+
+    /// Action width: 18 joint residuals, plus the steering entries with `gait_prior.steer`.
+    pub fn act_dim(&self) -> usize {
+        self.act_dim
     }
 
     /// The config.
@@ -130,10 +145,13 @@ impl HexapodEnv {
         let terrain_seed = rng.next_u64();
         // Drawn only below 1, so configs without the option keep their episode streams.
         let bare = self.cfg.obstacle_prob < 1.0 && rng.gen::<f64>() >= self.cfg.obstacle_prob;
-        self.terrain = if bare {
-            TaskKind::Walk.default_terrain().generate(terrain_seed)?
-        } else {
-            self.terrain_spec.generate(terrain_seed)?
+        // Drawn only with a curriculum, for the same reason.
+        let drawn = self.cfg.curriculum.active().then(|| self.cfg.curriculum.draw(&mut rng));
+        let task = if bare { TaskKind::Walk } else { drawn.unwrap_or(self.cfg.task) };
+        self.terrain = match drawn {
+            _ if bare => TaskKind::Walk.default_terrain().generate(terrain_seed)?,
+            Some(t) if t != self.cfg.task => t.default_terrain().generate(terrain_seed)?,
+            _ => self.terrain_spec.generate(terrain_seed)?,
         };
         let (lo, elev, base) = HFIELD_RANGE;
         let hf = self.terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
@@ -157,13 +175,18 @@ impl HexapodEnv {
         }
         let yaw0 = rpy(self.sim.torso_quat())[2];
         let height = self.height_above_ground();
+        let p0 = self.sim.torso_pos();
+        let goal = [p0[0] + self.cfg.goal_distance * yaw0.cos(), p0[1] + self.cfg.goal_distance * yaw0.sin()];
         // `GaitPrior::new` refused a reflex without the prior.
         let gp = &self.cfg.gait_prior;
         let reflex = gp.reflex.then(Reflex::default);
         self.episode = Some(Episode {
             step: 0,
             yaw0,
-            prev_action: [0.0; 18],
+            task,
+            goal,
+            steer: SteerCommand::default(),
+            prev_action: [0.0; 18 + STEER_DIMS],
             prev_targets: pose,
             height,
             phase0,
@@ -193,8 +216,12 @@ impl HexapodEnv {
 
     /// Apply `action` for one control period; write the next observation into `obs`.
     pub fn step_into(&mut self, action: &[f32], obs: &mut [f32]) -> Result<StepResult, EnvError> {
+        if action.len() != self.act_dim {
+            return Err(EnvError::ActionSize { got: action.len(), expected: self.act_dim });
+        }
+        self.steer(&action[18..])?;
         let centre = self.action_centre()?;
-        let targets = self.amap.targets_about(&centre, action)?;
+        let targets = self.amap.targets_about(&centre, &action[..18])?;
         let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
         let prev_targets = ep.prev_targets;
         self.sim.step_control(&prev_targets, &targets, self.substeps);
@@ -216,8 +243,11 @@ impl HexapodEnv {
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
         let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
         let ep = self.episode.as_ref();
-        let steer = ep.and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
-        let lift = ep.and_then(|ep| ep.follow.as_ref()).map_or(0.0, |f| f.1);
+        let learned = self.cfg.gait_prior.steer.enabled.then(|| ep.map(|ep| ep.steer)).flatten();
+        let reflex = ep.and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
+        let steer = learned.map_or(reflex, |c| self.cfg.gait_prior.steer.stride_scales(&c));
+        let lift =
+            ep.and_then(|ep| ep.follow.as_ref()).map_or(0.0, |f| f.1) + learned.map_or(0.0, |c| c.lift);
         match &self.prior {
             Some(p) => p.centre_lifted(t, phase0, steer, lift),
             None => Ok(*self.amap.neutral()),
@@ -235,6 +265,20 @@ impl HexapodEnv {
     /// The next action that commands joint targets `q` (for scripted controllers).
     pub fn action_for_targets(&self, q: &[f64; 18]) -> Result<[f32; 18], EnvError> {
         Ok(self.amap.action_about(&self.action_centre()?, q))
+    }
+
+    /// With learned steering: filter the command of the steering entries `a` into the episode's
+    /// state (the centre of this step's action then follows it). Checks the entries are finite.
+    fn steer(&mut self, a: &[f32]) -> Result<(), EnvError> {
+        if let Some((i, v)) = a.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(EnvError::NonFiniteAction { index: 18 + i, value: *v });
+        }
+        let (cfg, dt) = (&self.cfg.gait_prior.steer, self.dt());
+        let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
+        if let Ok(entries) = <[f32; STEER_DIMS]>::try_from(a) {
+            ep.steer = cfg.filter(&ep.steer, &cfg.command(entries), dt);
+        }
+        Ok(())
     }
 
     /// With terrain following: record the feet that stand now and set the next targets' lift
@@ -280,27 +324,32 @@ impl HexapodEnv {
         let qvel = sim.data().qvel();
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let [forward, lateral] = heading_vel;
+        let pos = sim.torso_pos();
+        let bearing = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
         let v = match self.cfg.velocity {
             VelocityMode::Forward => forward,
             VelocityMode::Horizontal => vx.hypot(vy),
+            VelocityMode::Goal => vx * bearing.cos() + vy * bearing.sin(),
         };
+        let heading_ref = if self.cfg.velocity == VelocityMode::Goal { bearing } else { ep.yaw0 };
+        let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
         let joint_vel = sim.joint_velocities();
         let x = RewardInputs {
             v,
             v_target: self.cfg.v_target,
-            q_w: relative_to_heading(quat, ep.yaw0)[0],
+            q_w: relative_to_heading(quat, heading_ref)[0],
             roll: angles[0],
             pitch: angles[1],
             vz,
             h_rate: (height - ep.height) / self.dt(),
             v_lat: lateral,
             action,
-            prev_action: &ep.prev_action,
+            prev_action: &ep.prev_action[..self.act_dim],
             torque: &sim.data().actuator_force()[..18],
             qvel: &joint_vel,
             terminated,
         };
-        compute(&self.cfg.reward, self.w_obstacle, &x)
+        compute(&self.cfg.reward, w_obstacle, &x)
     }
 
     fn measure(&self, action: &[f32]) -> (StepInfo, f64) {
@@ -365,7 +414,7 @@ impl HexapodEnv {
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
         // The reflex reads the orientation as observed (noise included): it is blind too.
-        let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS], 0);
+        let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS + PRIVILEGED_DIM], 0);
         if let Some(ph) = phase {
             prior_obs[..2].copy_from_slice(&ph);
             n = 2;
@@ -375,7 +424,18 @@ impl HexapodEnv {
             prior_obs[n..n + REFLEX_OBS].copy_from_slice(&r.observation());
             n += REFLEX_OBS;
         }
-        write_obs(&self.cfg.obs, &self.layout, &p, &ep.prev_action, self.cfg.v_target, &prior_obs[..n], out);
+        if self.cfg.obs.privileged {
+            let (data, r) = (sim.data(), self.spec.foot_radius);
+            let soles = idx.foot_geoms.map(|g| {
+                let q = data.geom_xpos()[g];
+                [q[0], q[1], q[2] - r]
+            });
+            let body = BodyState { pos: sim.torso_pos(), yaw: rpy(sim.torso_quat())[2], soles };
+            write_privileged(&self.terrain, &body, &mut prior_obs[n..n + PRIVILEGED_DIM]);
+            n += PRIVILEGED_DIM;
+        }
+        let prev = &ep.prev_action[..self.act_dim];
+        write_obs(&self.cfg.obs, &self.layout, &p, prev, self.cfg.v_target, &prior_obs[..n], out);
         // A diverged state must not poison the learner: non-finite readings become 0 (the
         // episode is terminated, so the value is never bootstrapped from).
         out.iter_mut().filter(|v| !v.is_finite()).for_each(|v| *v = 0.0);

@@ -12,6 +12,7 @@ use hexapod_sim::gait::{TripodGait, TripodParams};
 use hexapod_sim::robot::RobotSpec;
 use serde::{Deserialize, Serialize};
 
+use crate::steer::SteerConfig;
 use crate::EnvError;
 
 /// Gait-prior options.
@@ -35,6 +36,9 @@ pub struct GaitPriorConfig {
     pub terrain_follow: bool,
     /// Largest body lift (either way) terrain following may ask for [m]. Default 0.01.
     pub follow_max_lift: f64,
+    /// Learned steering: three action entries that modulate the gait (`crate::steer`). Off by
+    /// default.
+    pub steer: SteerConfig,
 }
 
 impl Default for GaitPriorConfig {
@@ -46,6 +50,7 @@ impl Default for GaitPriorConfig {
             reflex: false,
             terrain_follow: false,
             follow_max_lift: 0.01,
+            steer: SteerConfig::default(),
         }
     }
 }
@@ -61,7 +66,12 @@ impl GaitPrior {
     /// every target of one cycle is reachable, so a bad gait fails at construction.
     pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, EnvError> {
         if !cfg.enabled {
-            for (on, key) in [(cfg.reflex, "reflex"), (cfg.terrain_follow, "terrain_follow")] {
+            let keys = [
+                (cfg.reflex, "reflex"),
+                (cfg.terrain_follow, "terrain_follow"),
+                (cfg.steer.enabled, "steer.enabled"),
+            ];
+            for (on, key) in keys {
                 if on {
                     return Err(EnvError::Gait(format!(
                         "gait_prior.{key} = true needs gait_prior.enabled = true"
@@ -77,12 +87,26 @@ impl GaitPrior {
                 cfg.follow_max_lift
             )));
         }
+        if cfg.steer.enabled {
+            cfg.steer.validate().map_err(EnvError::Gait)?;
+            if cfg.reflex {
+                return Err(EnvError::Gait(
+                    "gait_prior.steer.enabled and gait_prior.reflex exclude each other: one steers".into(),
+                ));
+            }
+        }
         let prior = Self { gait: TripodGait::new(spec.clone(), cfg.gait.clone()) };
         let t_end = cfg.gait.ramp_time + cfg.gait.period;
-        let lift = if cfg.terrain_follow { cfg.follow_max_lift } else { 0.0 };
-        for (phase0, lift) in [(0.0, -lift), (0.5, -lift), (0.0, lift), (0.5, lift)] {
-            for k in 0..=100 {
-                prior.centre_lifted(t_end * k as f64 / 100.0, phase0, [1.0, 1.0], lift)?;
+        let follow = if cfg.terrain_follow { cfg.follow_max_lift } else { 0.0 };
+        let mut cases = vec![([1.0, 1.0], -follow), ([1.0, 1.0], follow)];
+        if cfg.steer.enabled {
+            cases = cfg.steer.extremes().into_iter().map(|(s, l)| (s, l + l.signum() * follow)).collect();
+        }
+        for (scale, lift) in cases {
+            for phase0 in [0.0, 0.5] {
+                for k in 0..=100 {
+                    prior.centre_lifted(t_end * k as f64 / 100.0, phase0, scale, lift)?;
+                }
             }
         }
         Ok(Some(prior))

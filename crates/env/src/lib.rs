@@ -9,12 +9,15 @@
 pub mod action;
 pub mod bench;
 pub mod config;
+pub mod curriculum;
 mod env;
 pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
+pub mod privileged;
 pub mod reflex;
 pub mod reward;
+pub mod steer;
 pub mod steering;
 mod step;
 pub mod task;
@@ -52,18 +55,22 @@ pub enum EnvError {
         value: f32,
     },
     /// An action of the wrong width.
-    #[error("action has {got} values, expected 18")]
+    #[error("action has {got} values, expected {expected}")]
     ActionSize {
         /// Width given.
         got: usize,
+        /// The env's action width.
+        expected: usize,
     },
     /// Actions for the wrong number of environments.
-    #[error("got {got} action values for {envs} environments × 18")]
+    #[error("got {got} action values for {envs} environments × {act_dim}")]
     BatchSize {
         /// Values given.
         got: usize,
         /// Environments.
         envs: usize,
+        /// The env's action width.
+        act_dim: usize,
     },
     /// The terrain could not be generated.
     #[error("terrain: {0}")]

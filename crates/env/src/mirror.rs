@@ -58,7 +58,7 @@ mod tests {
     #[test]
     fn every_slice_of_the_widest_layout_is_a_signed_involution() {
         let cfg = ObsConfig { paper_position: true, prev_action: true, command: true, ..Default::default() };
-        let layout = ObsLayout::new(&cfg, true, true);
+        let layout = ObsLayout::new(&cfg, true, true, 18);
         let m = obs_mirror(&layout);
         assert_eq!(m.len(), layout.dim);
         for (i, &(s, g)) in m.iter().enumerate() {

@@ -11,6 +11,7 @@
 //! | `command` | 1 | target speed v_tar (optional) | m/s |
 //! | `gait_phase` | 2 | (sin 2πφ, cos 2πφ) of the gait prior's phase (only with the prior) | – |
 //! | `reflex` | 6 | the pit reflex's mode (one-hot: walk, back, turn, skirt), side (±1, 0), heading error (only with `gait_prior.reflex`) | –, rad |
+//! | `contacts`, `terrain_scan`, `obstacle` | 6, 15, 4 | privileged state for the critic (only with `privileged`; `crate::privileged`) | –, m, – |
 //!
 //! With `paper_position` a `position` slice (3, world x/y/z in metres) comes first, as in the
 //! paper's public code. Without it nothing in the observation depends on where the robot is.
@@ -44,8 +45,9 @@ pub struct ObsLayout {
 }
 
 impl ObsLayout {
-    /// Layout for `cfg`; `gait_phase` adds the gait prior's phase, `reflex` the reflex's state.
-    pub fn new(cfg: &ObsConfig, gait_phase: bool, reflex: bool) -> Self {
+    /// Layout for `cfg`; `gait_phase` adds the gait prior's phase, `reflex` the reflex's state;
+    /// `act_dim` is the width of `prev_action`.
+    pub fn new(cfg: &ObsConfig, gait_phase: bool, reflex: bool, act_dim: usize) -> Self {
         let mut parts: Vec<(&'static str, usize, &'static str)> = Vec::new();
         if cfg.paper_position {
             parts.push(("position", 3, "torso"));
@@ -53,7 +55,7 @@ impl ObsLayout {
         parts.extend([("orientation", 4, "torso"), ("lin_vel", 3, "torso"), ("ang_vel", 3, "torso")]);
         parts.extend([("joint_pos", 18, "legs"), ("joint_vel", 18, "legs")]);
         if cfg.prev_action {
-            parts.push(("prev_action", 18, "legs"));
+            parts.push(("prev_action", act_dim, "legs"));
         }
         if cfg.command {
             parts.push(("command", 1, "torso"));
@@ -63,6 +65,14 @@ impl ObsLayout {
         }
         if reflex {
             parts.push(("reflex", crate::reflex::REFLEX_OBS, "torso"));
+        }
+        if cfg.privileged {
+            use crate::privileged::{CONTACTS, OBSTACLE, SCAN};
+            parts.extend([
+                ("contacts", CONTACTS, "privileged"),
+                ("terrain_scan", SCAN, "privileged"),
+                ("obstacle", OBSTACLE, "privileged"),
+            ]);
         }
         let mut slices = Vec::new();
         let mut at = 0;
@@ -164,7 +174,7 @@ mod tests {
 
     #[test]
     fn default_layout_is_46_wide_without_position() {
-        let l = ObsLayout::new(&ObsConfig::default(), false, false);
+        let l = ObsLayout::new(&ObsConfig::default(), false, false, 18);
         assert_eq!(l.dim, 46);
         assert!(l.get("position").is_none());
         assert_eq!(l.group("torso"), vec![0..4, 4..7, 7..10]);
@@ -174,7 +184,7 @@ mod tests {
     #[test]
     fn optional_slices_extend_the_layout() {
         let cfg = ObsConfig { prev_action: true, command: true, paper_position: true, ..Default::default() };
-        let l = ObsLayout::new(&cfg, true, false);
+        let l = ObsLayout::new(&cfg, true, false, 18);
         assert_eq!(l.dim, 3 + 46 + 18 + 1 + 2);
         assert_eq!(l.get("position").map(|s| s.range.clone()), Some(0..3));
         assert_eq!(l.get("gait_phase").map(|s| s.group), Some("legs"));

@@ -47,6 +47,7 @@ pub struct VecEnv {
     own: Part,
     workers: Vec<Worker>,
     obs_dim: usize,
+    act_dim: usize,
     base_seed: u64,
 }
 
@@ -56,7 +57,7 @@ impl VecEnv {
         let n = n.max(1);
         let threads = threads.clamp(1, n);
         let envs = (0..n).map(|_| HexapodEnv::new(cfg.clone())).collect::<Result<Vec<_>, _>>()?;
-        let obs_dim = envs[0].obs_dim();
+        let (obs_dim, act_dim) = (envs[0].obs_dim(), envs[0].act_dim());
         // Contiguous slices, sizes differing by at most one: thread t owns envs bounds[t]..bounds[t + 1].
         let bounds: Vec<usize> = (0..=threads).map(|t| t * n / threads).collect();
         let mut rest = envs.into_iter();
@@ -64,7 +65,7 @@ impl VecEnv {
             |t: usize| Part::new(rest.by_ref().take(bounds[t + 1] - bounds[t]).collect(), bounds[t]);
         let own = slice(0);
         let workers = (1..threads).map(|t| Worker::spawn(slice(t), obs_dim)).collect();
-        Ok(Self { own, workers, obs_dim, base_seed: 0 })
+        Ok(Self { own, workers, obs_dim, act_dim, base_seed: 0 })
     }
 
     /// Number of environments.
@@ -80,6 +81,11 @@ impl VecEnv {
     /// Observation width.
     pub fn obs_dim(&self) -> usize {
         self.obs_dim
+    }
+
+    /// Action width of every env.
+    pub fn act_dim(&self) -> usize {
+        self.act_dim
     }
 
     /// The first env (layout, config, action map).
@@ -99,20 +105,20 @@ impl VecEnv {
         mine
     }
 
-    /// Step every env with its row of `actions` (`[n, 18]`), auto-resetting ended episodes.
+    /// Step every env with its row of `actions` (`[n, act_dim]`), auto-resetting ended episodes.
     pub fn step(&mut self, actions: &[f32], out: &mut VecStep) -> Result<(), EnvError> {
-        let (n, d) = (self.len(), self.obs_dim);
-        if actions.len() != n * 18 {
-            return Err(EnvError::BatchSize { got: actions.len(), envs: n });
+        let (n, d, a) = (self.len(), self.obs_dim, self.act_dim);
+        if actions.len() != n * a {
+            return Err(EnvError::BatchSize { got: actions.len(), envs: n, act_dim: a });
         }
         resize(out, n, d);
         let mut at = self.own.envs.len();
         for w in &self.workers {
-            w.start(self.base_seed, Some(&actions[at * 18..(at + w.len()) * 18]))?;
+            w.start(self.base_seed, Some(&actions[at * a..(at + w.len()) * a]))?;
             at += w.len();
         }
         let m = self.own.envs.len();
-        let r = self.own.step(self.base_seed, &actions[..m * 18], out, d);
+        let r = self.own.step(self.base_seed, &actions[..m * a], out, d);
         r.and(self.collect(Rows::Step(out)))
     }
 

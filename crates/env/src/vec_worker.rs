@@ -52,7 +52,8 @@ impl Part {
         out: &mut VecStep,
         d: usize,
     ) -> Result<(), EnvError> {
-        for (k, (env, a)) in self.envs.iter_mut().zip(actions.chunks(18)).enumerate() {
+        let width = actions.len() / self.envs.len().max(1);
+        for (k, (env, a)) in self.envs.iter_mut().zip(actions.chunks(width.max(1))).enumerate() {
             let o = &mut out.obs[k * d..(k + 1) * d];
             let s = env.step_into(a, o)?;
             out.reward[k] = s.reward as f32;
@@ -109,9 +110,10 @@ impl Worker {
     /// Start a thread owning `part`, whose observations are `obs_dim` wide.
     pub(crate) fn spawn(mut part: Part, obs_dim: usize) -> Self {
         let len = part.envs.len();
+        let act_dim = part.envs.first().map_or(18, HexapodEnv::act_dim);
         let mut out = VecStep::default();
         resize(&mut out, len, obs_dim);
-        let slot = Slot { command: Command::Exit, actions: vec![0.0; 18 * len], out, result: Ok(()) };
+        let slot = Slot { command: Command::Exit, actions: vec![0.0; act_dim * len], out, result: Ok(()) };
         let shared =
             Arc::new(Shared { epoch: AtomicU64::new(0), done: AtomicU64::new(0), slot: Mutex::new(slot) });
         let s = Arc::clone(&shared);

@@ -165,7 +165,7 @@ fn bad_actions_are_errors() {
     let mut a = [0.0f32; 18];
     a[3] = f32::INFINITY;
     assert!(matches!(env.step(&a), Err(EnvError::NonFiniteAction { index: 3, .. })));
-    assert!(matches!(env.step(&[0.0; 5]), Err(EnvError::ActionSize { got: 5 })));
+    assert!(matches!(env.step(&[0.0; 5]), Err(EnvError::ActionSize { got: 5, .. })));
 }
 
 #[test]

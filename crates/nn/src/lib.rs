@@ -16,6 +16,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod activation;
+pub mod conv;
 pub mod fastmath;
 pub mod gemm;
 pub mod mlp;
@@ -24,6 +25,7 @@ pub mod optim;
 pub mod tanh_gaussian;
 
 pub use activation::Activation;
+pub use conv::{Conv, ConvSpec};
 pub use gemm::Threads;
 pub use mlp::{Layer, Mlp, MlpCache};
 pub use network::{Arch, Branch, NetCache, NetError, NetSpec, Network};

@@ -8,6 +8,7 @@
 //! branch input gradients into `∂L/∂x` (columns used by no branch get zero).
 
 use crate::activation::Activation;
+use crate::conv::{Conv, ConvCache, ConvSpec};
 use crate::mlp::{Mlp, MlpCache};
 use rand::Rng;
 use std::ops::Range;
@@ -17,7 +18,9 @@ use std::ops::Range;
 pub struct Branch {
     /// Input column index ranges, gathered in this order.
     pub cols: Vec<Range<usize>>,
-    /// The branch MLP (its input width is the total number of gathered columns).
+    /// An optional temporal convolution between the gathered columns and the MLP.
+    pub conv: Option<Conv>,
+    /// The branch MLP (its input width is the gathered width, or the convolution's output).
     pub mlp: Mlp,
 }
 
@@ -54,6 +57,9 @@ pub enum NetSpec {
         inp: usize,
         /// `(input columns, hidden widths)` per branch.
         branches: Vec<(Vec<Range<usize>>, Vec<usize>)>,
+        /// Per branch, an optional temporal convolution over its gathered columns (a window of
+        /// frames) ahead of its MLP; missing entries mean none.
+        convs: Vec<Option<ConvSpec>>,
         /// Trunk hidden widths.
         hidden: Vec<usize>,
         /// Output width.
@@ -75,6 +81,7 @@ pub struct Network {
 pub struct NetCache {
     batch: usize,
     branch_in: Vec<Vec<f32>>,
+    conv_caches: Vec<Option<ConvCache>>,
     branch_caches: Vec<MlpCache>,
     concat: Vec<f32>,
     concat_grad: Vec<f32>,
@@ -100,6 +107,20 @@ pub enum NetError {
     /// A branch reads no column, or a width is zero.
     #[error("empty branch or zero width in network spec")]
     Empty,
+    /// A branch's convolution does not fit its gathered columns.
+    #[error("branch {branch}: convolution over {frames} frames × {channels} channels (kernel {kernel}) does not fit {width} columns")]
+    ConvShape {
+        /// Branch index.
+        branch: usize,
+        /// Frames.
+        frames: usize,
+        /// Channels per frame.
+        channels: usize,
+        /// Kernel length.
+        kernel: usize,
+        /// Gathered width.
+        width: usize,
+    },
 }
 
 fn sizes(inp: usize, hidden: &[usize], out: Option<usize>) -> Vec<usize> {
@@ -123,7 +144,7 @@ impl Network {
                 }
                 (Arch::Plain(Mlp::layout(&sizes(*inp, hidden, Some(*out)), relu, output, &mut off)), *inp)
             }
-            NetSpec::Branched { inp, branches, hidden, out } => {
+            NetSpec::Branched { inp, branches, convs, hidden, out } => {
                 let mut bs = Vec::new();
                 for (k, (cols, widths)) in branches.iter().enumerate() {
                     if let Some(r) = cols.iter().find(|r| r.end > *inp || r.start > r.end) {
@@ -138,8 +159,17 @@ impl Network {
                     if width == 0 || widths.is_empty() || widths.contains(&0) {
                         return Err(NetError::Empty);
                     }
-                    let mlp = Mlp::layout(&sizes(width, widths, None), relu, relu, &mut off);
-                    bs.push(Branch { cols: cols.clone(), mlp });
+                    let conv = match convs.get(k).copied().flatten() {
+                        Some(c) if c.windows().is_none() || c.in_dim() != width => {
+                            let (frames, channels, kernel) = (c.frames, c.channels, c.kernel);
+                            return Err(NetError::ConvShape { branch: k, frames, channels, kernel, width });
+                        }
+                        Some(c) => Some(Conv::layout(c, &mut off)),
+                        None => None,
+                    };
+                    let mlp_in = conv.as_ref().map_or(width, |c| c.spec.out_dim());
+                    let mlp = Mlp::layout(&sizes(mlp_in, widths, None), relu, relu, &mut off);
+                    bs.push(Branch { cols: cols.clone(), conv, mlp });
                 }
                 let cat: usize = bs.iter().map(|b| b.mlp.out_dim()).sum();
                 if bs.is_empty() || *out == 0 || hidden.contains(&0) {
@@ -158,17 +188,26 @@ impl Network {
         match &self.arch {
             Arch::Plain(m) => f(m, &mut self.params),
             Arch::Branched { branches, trunk } => {
-                branches.iter().for_each(|b| f(&b.mlp, &mut self.params));
+                for b in branches {
+                    if let Some(c) = &b.conv {
+                        f(&c.mlp, &mut self.params);
+                    }
+                    f(&b.mlp, &mut self.params);
+                }
                 f(trunk, &mut self.params);
             }
         }
     }
 
-    /// Every MLP in forward order (branches first).
+    /// Every MLP in forward order (branches first, a branch's convolution layer before it).
     pub fn mlps(&self) -> Vec<&Mlp> {
         match &self.arch {
             Arch::Plain(m) => vec![m],
-            Arch::Branched { branches, trunk } => branches.iter().map(|b| &b.mlp).chain([trunk]).collect(),
+            Arch::Branched { branches, trunk } => branches
+                .iter()
+                .flat_map(|b| b.conv.as_ref().map(|c| &c.mlp).into_iter().chain([&b.mlp]))
+                .chain([trunk])
+                .collect(),
         }
     }
 
@@ -180,15 +219,23 @@ impl Network {
             Arch::Branched { branches, trunk } => branches
                 .iter()
                 .enumerate()
-                .map(|(k, b)| (format!("branch{k}."), &b.mlp))
+                .flat_map(|(k, b)| {
+                    let conv = b.conv.as_ref().map(|c| (format!("branch{k}.conv."), &c.mlp));
+                    conv.into_iter().chain([(format!("branch{k}."), &b.mlp)])
+                })
                 .chain([("trunk.".to_string(), trunk)])
                 .collect(),
         };
         let mut out = Vec::new();
         for (prefix, m) in named {
             for (i, l) in m.layers().iter().enumerate() {
-                out.push((format!("{prefix}l{i}.weight"), vec![l.out, l.inp], l.w..l.b));
-                out.push((format!("{prefix}l{i}.bias"), vec![l.out], l.b..l.b + l.out));
+                // A convolution's single layer is named `conv.weight` `[filters, kernel·channels]`.
+                let name = |t: &str| match prefix.ends_with("conv.") {
+                    true => format!("{prefix}{t}"),
+                    false => format!("{prefix}l{i}.{t}"),
+                };
+                out.push((name("weight"), vec![l.out, l.inp], l.w..l.b));
+                out.push((name("bias"), vec![l.out], l.b..l.b + l.out));
             }
         }
         out
@@ -232,7 +279,14 @@ impl Network {
 
     /// Multiply-add count of one forward row (FLOP per row = 2× this).
     pub fn macs_per_row(&self) -> usize {
-        self.mlps().iter().flat_map(|m| m.layers()).map(|l| l.inp * l.out).sum()
+        let dense = |m: &Mlp| m.layers().iter().map(|l| l.inp * l.out).sum::<usize>();
+        match &self.arch {
+            Arch::Plain(m) => dense(m),
+            Arch::Branched { branches, trunk } => {
+                let conv = |b: &Branch| b.conv.as_ref().map_or(0, Conv::macs_per_row);
+                branches.iter().map(|b| conv(b) + dense(&b.mlp)).sum::<usize>() + dense(trunk)
+            }
+        }
     }
 
     /// Allocates buffers for up to `batch` rows.
@@ -243,11 +297,12 @@ impl Network {
         };
         NetCache {
             batch,
-            branch_in: branches.iter().map(|b| vec![0.0; batch * b.mlp.in_dim()]).collect(),
+            branch_in: branches.iter().map(|b| vec![0.0; batch * gathered(b)]).collect(),
+            conv_caches: branches.iter().map(|b| b.conv.as_ref().map(|c| c.cache(batch))).collect(),
             branch_caches: branches.iter().map(|b| b.mlp.cache(batch)).collect(),
             concat: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
             concat_grad: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
-            branch_dx: branches.iter().map(|b| vec![0.0; batch * b.mlp.in_dim()]).collect(),
+            branch_dx: branches.iter().map(|b| vec![0.0; batch * gathered(b).max(b.mlp.in_dim())]).collect(),
             trunk: trunk.cache(batch),
         }
     }
@@ -262,7 +317,11 @@ impl Network {
                 let mut col0 = 0;
                 for (k, b) in branches.iter().enumerate() {
                     gather(x, self.in_dim, n, &b.cols, &mut cache.branch_in[k]);
-                    b.mlp.forward(&self.params, &cache.branch_in[k], n, &mut cache.branch_caches[k]);
+                    let input = match (&b.conv, &mut cache.conv_caches[k]) {
+                        (Some(c), Some(cc)) => c.forward(&self.params, &cache.branch_in[k], n, cc),
+                        _ => &cache.branch_in[k],
+                    };
+                    b.mlp.forward(&self.params, input, n, &mut cache.branch_caches[k]);
                     let w = b.mlp.out_dim();
                     let h = cache.branch_caches[k].output(n);
                     for i in 0..n {
@@ -323,16 +382,20 @@ impl Network {
                             .copy_from_slice(&cache.concat_grad[i * cat + col0..i * cat + col0 + w]);
                     }
                     col0 += w;
-                    let bdx = dx.is_some().then_some(&mut cache.branch_dx[k][..]);
-                    let xin = &cache.branch_in[k];
-                    b.mlp.backward(
-                        &self.params,
-                        xin,
-                        n,
-                        &mut cache.branch_caches[k],
-                        grads.as_deref_mut(),
-                        bdx,
-                    );
+                    let bcache = &mut cache.branch_caches[k];
+                    match (&b.conv, &mut cache.conv_caches[k]) {
+                        (Some(c), Some(cc)) => {
+                            let (y, dy) = c.output_and_grad_mut(cc, n);
+                            b.mlp.backward(&self.params, y, n, bcache, grads.as_deref_mut(), Some(dy));
+                            let bdx = dx.is_some().then_some(&mut cache.branch_dx[k][..]);
+                            c.backward(&self.params, n, cc, grads.as_deref_mut(), bdx);
+                        }
+                        _ => {
+                            let bdx = dx.is_some().then_some(&mut cache.branch_dx[k][..]);
+                            let xin = &cache.branch_in[k];
+                            b.mlp.backward(&self.params, xin, n, bcache, grads.as_deref_mut(), bdx);
+                        }
+                    }
                     if let Some(d) = dx.as_deref_mut() {
                         scatter_add(&cache.branch_dx[k], self.in_dim, n, &b.cols, d);
                     }
@@ -347,6 +410,11 @@ impl NetCache {
     pub fn batch(&self) -> usize {
         self.batch
     }
+}
+
+/// Width of a branch's gathered columns.
+fn gathered(b: &Branch) -> usize {
+    b.cols.iter().map(|r| r.len()).sum()
 }
 
 /// `out[i, :] = concat_r x[i, r]` for the column ranges `cols`.

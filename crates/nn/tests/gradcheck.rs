@@ -72,10 +72,43 @@ fn branched_network_with_ignored_and_split_columns() {
     let spec = NetSpec::Branched {
         inp: 9,
         branches: vec![(vec![0..2, 6..7], vec![4]), (vec![2..5, 8..9], vec![5, 3])],
+        convs: vec![],
         hidden: vec![6],
         out: 4,
     };
     check_network(spec, Activation::Identity, 4);
+}
+
+#[test]
+fn branched_network_with_a_temporal_convolution_branch() {
+    use hexapod_nn::ConvSpec;
+    // Columns 3..27: 6 frames × 4 channels, convolved (kernel 3, stride 2 → 2 windows × 5
+    // filters) before the branch MLP; a plain branch beside it and an ignored column 0.
+    let conv = ConvSpec { frames: 6, channels: 4, kernel: 3, stride: 2, filters: 5 };
+    let spec = NetSpec::Branched {
+        inp: 27,
+        branches: vec![(vec![1..3], vec![4]), (vec![3..27], vec![6])],
+        convs: vec![None, Some(conv)],
+        hidden: vec![5],
+        out: 3,
+    };
+    check_network(spec, Activation::Identity, 6);
+}
+
+#[test]
+fn convolution_that_does_not_fit_its_columns_is_refused() {
+    use hexapod_nn::{ConvSpec, NetError};
+    let conv = ConvSpec { frames: 5, channels: 4, kernel: 3, stride: 1, filters: 2 };
+    let spec = NetSpec::Branched {
+        inp: 24,
+        branches: vec![(vec![0..24], vec![4])],
+        convs: vec![Some(conv)],
+        hidden: vec![],
+        out: 2,
+    };
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let e = Network::new(&spec, Activation::Identity, &mut rng).expect_err("20 ≠ 24 columns");
+    assert!(matches!(e, NetError::ConvShape { branch: 0, width: 24, .. }), "{e}");
 }
 
 #[test]
@@ -107,6 +140,7 @@ fn forward_backward_split_across_threads_matches_serial() {
     let spec = NetSpec::Branched {
         inp: 40,
         branches: vec![(vec![0..10], vec![128]), (vec![10..40], vec![128])],
+        convs: vec![],
         hidden: vec![256],
         out: 36,
     };

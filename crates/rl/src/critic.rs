@@ -31,11 +31,18 @@ pub enum ActorQ {
     First,
 }
 
-/// Two critics and a shared `[s ‖ a]` input buffer.
+/// Two critics and a shared `[s ‖ a]` input buffer. `s` is the observation's columns `cols`
+/// (all of them by default): an asymmetric critic reads privileged columns the actor does not,
+/// and need not read a history actor's window.
 #[derive(Clone, Debug)]
 pub struct TwinCritic {
     /// The two critics.
     pub q: [QNet; 2],
+    /// Observation columns read, or `None` for all.
+    cols: Option<Vec<std::ops::Range<usize>>>,
+    /// Width of a full observation row.
+    row_dim: usize,
+    /// Width of the gathered observation `s`.
     obs_dim: usize,
     act_dim: usize,
     sa: Vec<f32>,
@@ -141,9 +148,28 @@ impl TwinCritic {
         lr: f32,
         rng: &mut impl Rng,
     ) -> Result<Self, NetError> {
+        Self::with_cols(obs_dim, None, act_dim, hidden, batch, lr, rng)
+    }
+
+    /// [`TwinCritic::new`] reading only the observation columns `cols` of `row_dim`-wide rows.
+    pub fn with_cols(
+        row_dim: usize,
+        cols: Option<Vec<std::ops::Range<usize>>>,
+        act_dim: usize,
+        hidden: &[usize],
+        batch: usize,
+        lr: f32,
+        rng: &mut impl Rng,
+    ) -> Result<Self, NetError> {
+        if let Some(r) = cols.iter().flatten().find(|r| r.start > r.end || r.end > row_dim) {
+            return Err(NetError::ColumnOutOfRange { branch: 0, start: r.start, end: r.end, inp: row_dim });
+        }
+        let obs_dim = cols.as_ref().map_or(row_dim, |c| c.iter().map(|r| r.len()).sum());
         let inp = obs_dim + act_dim;
         Ok(Self {
             q: [QNet::new(inp, hidden, batch, lr, rng)?, QNet::new(inp, hidden, batch, lr, rng)?],
+            cols,
+            row_dim,
             obs_dim,
             act_dim,
             sa: vec![0.0; batch * inp],
@@ -167,10 +193,20 @@ impl TwinCritic {
 
     /// Writes `[s ‖ a]` rows into the input buffer.
     pub fn set_inputs(&mut self, obs: &[f32], act: &[f32], n: usize) {
-        let (o, a) = (self.obs_dim, self.act_dim);
+        let (o, a, d) = (self.obs_dim, self.act_dim, self.row_dim);
         for i in 0..n {
-            self.sa[i * (o + a)..i * (o + a) + o].copy_from_slice(&obs[i * o..(i + 1) * o]);
-            self.sa[i * (o + a) + o..(i + 1) * (o + a)].copy_from_slice(&act[i * a..(i + 1) * a]);
+            let (row, sa) = (&obs[i * d..(i + 1) * d], &mut self.sa[i * (o + a)..(i + 1) * (o + a)]);
+            match &self.cols {
+                None => sa[..o].copy_from_slice(row),
+                Some(cols) => {
+                    let mut at = 0;
+                    for r in cols {
+                        sa[at..at + r.len()].copy_from_slice(&row[r.clone()]);
+                        at += r.len();
+                    }
+                }
+            }
+            sa[o..].copy_from_slice(&act[i * a..(i + 1) * a]);
         }
     }
 

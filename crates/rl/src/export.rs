@@ -3,6 +3,7 @@
 //! weights), optional `obs_norm.*`, and a `policy` metadata entry with [`PolicyMeta`] as JSON.
 
 use crate::checkpoint::{read_file, Checkpoint, CheckpointError, TensorReader, TensorWriter};
+use crate::history::{FrameStack, HistoryConfig};
 use crate::nets::ActorArch;
 use crate::normalize::RunningNorm;
 use crate::offpolicy::Policy;
@@ -47,6 +48,10 @@ pub struct PolicyMeta {
     pub obs_norm: bool,
     /// Action mapping and anything else the environment adapter records (joint order, scales).
     pub extra: serde_json::Value,
+    /// The window of past frames the actor's rows end with (`crate::history`); the policy then
+    /// takes one frame per call and keeps the window itself. Default none (memoryless).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub history: Option<HistoryConfig>,
 }
 
 impl PolicyHead {
@@ -95,8 +100,10 @@ pub fn export_actor(
     arch: &ActorArch,
     norm: Option<&RunningNorm>,
     extra: serde_json::Value,
+    history: Option<HistoryConfig>,
 ) -> Result<(), CheckpointError> {
     let meta = PolicyMeta {
+        history,
         format: POLICY_FORMAT.into(),
         algo: algo.into(),
         head,
@@ -120,6 +127,9 @@ pub struct ExportedPolicy {
     pub norm: Option<RunningNorm>,
     cache: NetCache,
     buf: Vec<f32>,
+    /// One window per row of the last call (with `meta.history`).
+    stacks: Vec<FrameStack>,
+    rows: Vec<f32>,
 }
 
 impl ExportedPolicy {
@@ -153,20 +163,30 @@ impl ExportedPolicy {
         } else {
             None
         };
-        Ok(Self { cache: actor.cache(1), buf: Vec::new(), actor, norm, meta })
+        if let Some(h) = &meta.history {
+            let frame = meta.obs_dim.checked_sub(h.width()).unwrap_or(0);
+            h.validate(frame).map_err(CheckpointError::Metadata)?;
+        }
+        Ok(Self { cache: actor.cache(1), buf: Vec::new(), actor, norm, meta, stacks: vec![], rows: vec![] })
     }
-}
 
-impl Policy for ExportedPolicy {
-    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+    /// Width of the observation one call takes per row: a frame for a history policy, the
+    /// actor's full input otherwise.
+    pub fn frame_dim(&self) -> usize {
+        self.meta.obs_dim - self.meta.history.as_ref().map_or(0, HistoryConfig::width)
+    }
+
+    /// Deterministic actions for `n` full actor rows (`[frame ‖ window]` for a history policy),
+    /// bypassing the policy's own memory: what training stored.
+    pub fn act_rows(&mut self, rows: &[f32], n: usize, out: &mut [f32]) {
         let (d, a) = (self.meta.obs_dim, self.meta.act_dim);
         if self.cache.batch() < n {
             self.cache = self.actor.cache(n);
         }
         self.buf.resize(n * d, 0.0);
         match &self.norm {
-            Some(norm) => norm.apply(obs, n, &mut self.buf),
-            None => self.buf.copy_from_slice(&obs[..n * d]),
+            Some(norm) => norm.apply(rows, n, &mut self.buf),
+            None => self.buf.copy_from_slice(&rows[..n * d]),
         }
         let y = self.actor.forward(&self.buf, n, &mut self.cache);
         let w = self.meta.head.out_dim(a);
@@ -178,5 +198,26 @@ impl Policy for ExportedPolicy {
                 PolicyHead::Gaussian => o.iter_mut().zip(row).for_each(|(o, m)| *o = m.clamp(-1.0, 1.0)),
             }
         }
+    }
+}
+
+impl Policy for ExportedPolicy {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        let Some(h) = self.meta.history.clone() else { return self.act_rows(obs, n, out) };
+        let (frame, row) = (self.frame_dim(), self.meta.obs_dim);
+        if self.stacks.len() < n {
+            self.stacks.resize(n, FrameStack::new(h));
+        }
+        let mut rows = std::mem::take(&mut self.rows);
+        rows.resize(n * row, 0.0);
+        for (i, s) in self.stacks.iter_mut().take(n).enumerate() {
+            s.push_row(&obs[i * frame..(i + 1) * frame], &mut rows[i * row..(i + 1) * row]);
+        }
+        self.act_rows(&rows, n, out);
+        self.rows = rows;
+    }
+
+    fn reset_memory(&mut self) {
+        self.stacks.iter_mut().for_each(FrameStack::reset);
     }
 }

@@ -48,6 +48,7 @@ pub mod checkpoint;
 pub mod critic;
 pub mod env;
 pub mod export;
+pub mod history;
 pub mod mirror;
 pub mod nets;
 pub mod normalize;
@@ -62,8 +63,9 @@ pub use bench::{bench_learner, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
+pub use history::{FrameStack, HistoryConfig, HistoryPolicy};
 pub use mirror::{Mirror, MirrorMap, SignedPerm};
-pub use nets::{ActorArch, BranchConfig};
+pub use nets::{ActorArch, BranchConfig, ConvConfig};
 pub use normalize::RunningNorm;
 pub use offpolicy::{
     evaluate, EvalResult, OffPolicyAgent, OffPolicyTrainer, Policy, ReplayConfig, TrainEvent,

@@ -6,7 +6,7 @@
 //! observation layout belongs to the environment, so the branches take their input columns as
 //! lists of index ranges; any extra observation entries can be appended to either branch.
 
-use hexapod_nn::{Activation, NetError, NetSpec, Network};
+use hexapod_nn::{Activation, ConvSpec, NetError, NetSpec, Network};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
@@ -19,6 +19,33 @@ pub struct BranchConfig {
     pub cols: Vec<Range<usize>>,
     /// Hidden widths of the branch (paper: `[128]`).
     pub widths: Vec<usize>,
+    /// A temporal convolution over the gathered columns (a window of frames) ahead of the
+    /// branch's MLP: the history encoder of a blind actor. Default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub conv: Option<ConvConfig>,
+}
+
+/// A branch's temporal convolution (`hexapod_nn::conv`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConvConfig {
+    /// Frames in the window.
+    pub frames: usize,
+    /// Channels per frame (the gathered width is frames × channels).
+    pub channels: usize,
+    /// Kernel length [frames].
+    pub kernel: usize,
+    /// Stride [frames].
+    pub stride: usize,
+    /// Filters.
+    pub filters: usize,
+}
+
+impl ConvConfig {
+    fn spec(self) -> ConvSpec {
+        let Self { frames, channels, kernel, stride, filters } = self;
+        ConvSpec { frames, channels, kernel, stride, filters }
+    }
 }
 
 /// Actor architecture.
@@ -52,8 +79,8 @@ impl ActorArch {
     pub fn paper(torso: Vec<Range<usize>>, legs: Vec<Range<usize>>) -> Self {
         Self::Split {
             branches: vec![
-                BranchConfig { cols: torso, widths: vec![128] },
-                BranchConfig { cols: legs, widths: vec![128] },
+                BranchConfig { cols: torso, widths: vec![128], conv: None },
+                BranchConfig { cols: legs, widths: vec![128], conv: None },
             ],
             hidden: vec![256],
         }
@@ -66,6 +93,7 @@ impl ActorArch {
             Self::Split { branches, hidden } => NetSpec::Branched {
                 inp: obs_dim,
                 branches: branches.iter().map(|b| (b.cols.clone(), b.widths.clone())).collect(),
+                convs: branches.iter().map(|b| b.conv.map(ConvConfig::spec)).collect(),
                 hidden: hidden.clone(),
                 out,
             },

@@ -81,6 +81,19 @@ pub trait OffPolicyAgent {
 pub trait Policy {
     /// Deterministic actions for `n` rows of `obs` into `out` (`[n, act_dim]`).
     fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]);
+
+    /// Forget what a policy with memory remembers (call at every episode start). Default: none.
+    fn reset_memory(&mut self) {}
+}
+
+impl<P: Policy + ?Sized> Policy for &mut P {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        (**self).act_deterministic(obs, n, out);
+    }
+
+    fn reset_memory(&mut self) {
+        (**self).reset_memory();
+    }
 }
 
 /// An event reported to the hook.

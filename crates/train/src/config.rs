@@ -40,6 +40,9 @@ pub enum ActorChoice {
     Paper,
     /// The algorithm config's own `actor` (e.g. the public code's plain [256, 256] MLP).
     Config,
+    /// The blind actor of `blind` (sensed slices only, a history encoder), with critics over
+    /// the whole frame (SAC only).
+    Blind,
 }
 
 /// Everything that defines a training run.
@@ -60,6 +63,8 @@ pub struct TrainConfig {
     pub learner_threads: usize,
     /// Actor network for SAC/TD3. Default paper.
     pub actor: ActorChoice,
+    /// The blind actor's inputs and history (used with `actor = "blind"`).
+    pub blind: crate::blind::BlindActorConfig,
     /// Checkpoint every this many env steps. Default 20 000.
     pub checkpoint_every: u64,
     /// Keep the replay buffer in checkpoints (exact resume; large files). Default true.
@@ -94,6 +99,7 @@ impl Default for TrainConfig {
             env_threads: 1,
             learner_threads: 2,
             actor: ActorChoice::Paper,
+            blind: crate::blind::BlindActorConfig::default(),
             checkpoint_every: 20_000,
             checkpoint_replay: true,
             eval_every: 20_000,
@@ -136,6 +142,9 @@ impl TrainConfig {
             if v == 0 {
                 return Err(format!("`{key}` must be positive"));
             }
+        }
+        if self.actor == ActorChoice::Blind && self.algo != Algo::Sac {
+            return Err("`actor = \"blind\"` needs `algo = \"sac\"`".into());
         }
         if self.eval_every > 0 && self.eval_episodes == 0 {
             return Err("`eval_episodes` must be positive when `eval_every` > 0".into());

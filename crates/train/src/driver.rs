@@ -9,7 +9,11 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 
+use hexapod_rl::{HistoryConfig, HistoryPolicy};
+
 use crate::adapter::RlEnv;
+use crate::blind::BlindActor;
+use crate::config::ActorChoice;
 use crate::config::TrainConfig;
 use crate::evaluate::{evaluate, PolicyController};
 use crate::learner::Learner;
@@ -80,10 +84,15 @@ fn write_json(path: &Path, v: &impl Serialize) -> Result<(), TrainError> {
 }
 
 /// What the policy file records besides the weights: how to run it.
-fn policy_extra(cfg: &TrainConfig, env: &RlEnv) -> serde_json::Value {
+fn policy_extra(cfg: &TrainConfig, env: &RlEnv, blind: Option<&BlindActor>) -> serde_json::Value {
     let first = env.inner().first();
+    let inputs: Vec<String> = match blind {
+        Some(b) => b.inputs.clone(),
+        None => first.layout().slices.iter().map(|s| s.name.to_string()).collect(),
+    };
     json!({
         "env": cfg.env,
+        "actor_inputs": inputs,
         "obs_layout": first.layout(),
         "neutral_pose_rad": first.action_map().neutral().to_vec(),
         "control_hz": cfg.env.control_hz,
@@ -118,9 +127,20 @@ pub fn train(
     let mut state = if resume { read_state(&files.state)? } else { RunSummary::default() };
     hexapod_eval::io::write_atomic(&files.config, cfg.to_toml()?.as_bytes())?;
     let mut env = RlEnv::new(&cfg.env, cfg.num_envs, cfg.env_threads)?;
+    let blind = match cfg.actor {
+        ActorChoice::Blind => Some(
+            cfg.blind
+                .resolve(env.inner().first().layout())
+                .map_err(|reason| TrainError::Config { path: files.config.clone(), reason })?,
+        ),
+        _ => None,
+    };
+    if let Some(h) = blind.as_ref().and_then(|b| b.history.clone()) {
+        env = env.with_history(h);
+    }
     // A resumed run restarts its episodes from seeds it has not used yet.
     let reset_seed = cfg.seed ^ state.env_steps.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    let mut learner = Learner::new(cfg, &mut env, reset_seed)?;
+    let mut learner = Learner::new(cfg, &mut env, reset_seed, blind.as_ref())?;
     if resume {
         learner.load(&files.checkpoint, cfg.checkpoint_replay)?;
     } else if let Some(from) = &cfg.init_from {
@@ -130,7 +150,8 @@ pub fn train(
     log.event(json!({"event": if resume { "resume" } else { "start" }, "env_steps": learner.env_steps()}))?;
     let t0 = Instant::now();
     let wall0 = state.wall_s;
-    let extra = policy_extra(cfg, &env);
+    let extra = policy_extra(cfg, &env, blind.as_ref());
+    let history = blind.and_then(|b| b.history);
     let mut next_ckpt = next_multiple(learner.env_steps(), cfg.checkpoint_every);
     let mut next_eval = next_multiple(learner.env_steps(), cfg.eval_every.max(1));
     while learner.env_steps() < cfg.total_steps && !stop.load(Ordering::SeqCst) {
@@ -149,7 +170,7 @@ pub fn train(
         state.wall_s = wall0 + t0.elapsed().as_secs_f64();
         if cfg.eval_every > 0 && steps >= next_eval {
             next_eval = next_multiple(steps, cfg.eval_every);
-            run_eval(cfg, &mut learner, &files, &mut state, &mut log, &extra)?;
+            run_eval(cfg, &mut learner, &files, &mut state, &mut log, &extra, history.as_ref())?;
         }
         if steps >= next_ckpt {
             next_ckpt = next_multiple(steps, cfg.checkpoint_every);
@@ -193,9 +214,24 @@ fn run_eval(
     state: &mut RunSummary,
     log: &mut RunLog,
     extra: &serde_json::Value,
+    history: Option<&HistoryConfig>,
 ) -> Result<(), TrainError> {
-    let mut ctrl = PolicyController { policy: learner.policy(), name: cfg.algo.name().into() };
-    let (file, eps) = evaluate(&cfg.env, &mut ctrl, cfg.eval_seed, cfg.eval_episodes)?;
+    let name = cfg.algo.name().to_string();
+    let (file, eps) = match history {
+        Some(h) => {
+            let mut policy = HistoryPolicy::new(learner.policy(), h.clone());
+            evaluate(
+                &cfg.env,
+                &mut PolicyController { policy: &mut policy, name },
+                cfg.eval_seed,
+                cfg.eval_episodes,
+            )?
+        }
+        None => {
+            let mut ctrl = PolicyController { policy: learner.policy(), name };
+            evaluate(&cfg.env, &mut ctrl, cfg.eval_seed, cfg.eval_episodes)?
+        }
+    };
     let ret = eps.iter().map(|e| e.ret).sum::<f64>() / eps.len().max(1) as f64;
     let success = file.episodes.iter().filter(|m| m.success).count();
     let all_ok = success == file.episodes.len();

@@ -17,6 +17,8 @@ pub trait Controller {
     fn name(&self) -> String;
     /// Action for observation `obs` at episode time `t` [s] into `out` (18 values).
     fn act(&mut self, env: &HexapodEnv, obs: &[f32], t: f64, out: &mut [f32]) -> Result<(), TrainError>;
+    /// A new episode starts: forget any memory. Default: none.
+    fn reset(&mut self) {}
 }
 
 /// A learned policy, acting deterministically (mean action).
@@ -35,6 +37,10 @@ impl Controller for PolicyController<'_> {
     fn act(&mut self, _env: &HexapodEnv, obs: &[f32], _t: f64, out: &mut [f32]) -> Result<(), TrainError> {
         self.policy.act_deterministic(obs, 1, out);
         Ok(())
+    }
+
+    fn reset(&mut self) {
+        self.policy.reset_memory();
     }
 }
 
@@ -124,8 +130,9 @@ pub fn run_episode(
     seed: u64,
 ) -> Result<Episode, TrainError> {
     let mut obs = env.reset(seed)?;
+    ctrl.reset();
     let start_yaw = hexapod_sim::attitude::rpy(env.sim_mut().torso_quat())[2];
-    let mut act = vec![0.0f32; 18];
+    let mut act = vec![0.0f32; env.act_dim()];
     let (mut rows, mut ret) = (Vec::with_capacity(env.max_steps()), 0.0);
     let mut t = 0.0;
     let fell = loop {
@@ -172,6 +179,7 @@ pub fn evaluate(
     let mut cfg = cfg.clone();
     cfg.termination.pit_entry = false;
     cfg.obstacle_prob = 1.0;
+    cfg.curriculum = Default::default();
     let task = eval_task(cfg.task);
     let mut env = HexapodEnv::new(cfg)?;
     let params = MetricParams::default();

@@ -11,6 +11,7 @@ use hexapod_rl::{
 };
 
 use crate::adapter::RlEnv;
+use crate::blind::BlindActor;
 use crate::config::{ActorChoice, Algo, TrainConfig};
 use crate::TrainError;
 
@@ -39,24 +40,38 @@ pub enum Learner {
 fn actor_for(choice: ActorChoice, own: &ActorArch, layout: &ObsLayout) -> ActorArch {
     match choice {
         ActorChoice::Paper => ActorArch::paper(layout.group("torso"), layout.group("legs")),
-        ActorChoice::Config => own.clone(),
+        // Replaced by the resolved blind actor (`Learner::new`).
+        ActorChoice::Config | ActorChoice::Blind => own.clone(),
     }
 }
 
 impl Learner {
     /// Build the learner of `cfg.algo` for `env` (resetting it with `seed`).
-    pub fn new(cfg: &TrainConfig, env: &mut RlEnv, seed: u64) -> Result<Self, TrainError> {
-        let (o, t) = (env.inner().obs_dim(), cfg.learner_threads);
+    /// With `blind` (the resolved blind actor; `env` then carries its window) SAC's actor and
+    /// critics are the blind ones.
+    pub fn new(
+        cfg: &TrainConfig,
+        env: &mut RlEnv,
+        seed: u64,
+        blind: Option<&BlindActor>,
+    ) -> Result<Self, TrainError> {
+        use hexapod_rl::VecEnv as _;
+        let (o, a, t) = (env.obs_dim(), env.act_dim(), cfg.learner_threads);
         let layout = env.inner().first().layout().clone();
         Ok(match cfg.algo {
             Algo::Sac => {
-                let sc = SacConfig {
+                let mut sc = SacConfig {
                     actor: actor_for(cfg.actor, &cfg.sac.actor, &layout),
                     seed,
                     ..cfg.sac.clone()
                 };
+                if let Some(b) = blind {
+                    sc.actor = b.arch.clone();
+                    sc.critic_cols = Some(b.critic_cols.clone());
+                    sc.history = b.history.clone();
+                }
                 let trainer = OffPolicyTrainer::new(sc.replay.clone(), env, seed)?;
-                Learner::Sac(Box::new(Sac::new(sc, o, 18, t)?), Box::new(trainer))
+                Learner::Sac(Box::new(Sac::new(sc, o, a, t)?), Box::new(trainer))
             }
             Algo::Td3 => {
                 let tc = Td3Config {

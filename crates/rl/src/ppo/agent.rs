@@ -351,6 +351,7 @@ impl Ppo {
             &self.cfg.actor,
             norm,
             extra,
+            None,
         )
     }
 }

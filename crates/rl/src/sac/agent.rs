@@ -115,7 +115,8 @@ impl Sac {
         let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
         let b = cfg.replay.batch_size.max(1);
         let actor = cfg.actor.build(obs_dim, 2 * act_dim, Activation::Identity, &mut rng)?;
-        let critics = TwinCritic::new(obs_dim, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
+        let cols = cfg.critic_cols.clone();
+        let critics = TwinCritic::with_cols(obs_dim, cols, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
         let s = Scratch::new(b, act_dim);
         Ok(Self {
             actor_opt: Adam::new(actor.num_params(), AdamConfig::with_lr(cfg.lr)),
@@ -322,6 +323,7 @@ impl Sac {
             &self.cfg.actor,
             norm,
             extra,
+            self.cfg.history.clone(),
         )
     }
 }

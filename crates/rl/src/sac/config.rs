@@ -29,6 +29,14 @@ pub struct SacConfig {
     pub actor: ActorArch,
     /// Critic hidden widths (default `[64, 256, 256]`, paper Fig. 7).
     pub critic_hidden: Vec<usize>,
+    /// Observation column ranges `[start, end)` the critics read; `None` (default) → all. An
+    /// asymmetric critic reads privileged columns; a history actor's window can stay out.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub critic_cols: Option<Vec<std::ops::Range<usize>>>,
+    /// The window of past frames the observation rows end with (`crate::history`), recorded in
+    /// the exported policy so that it keeps the window itself. Default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub history: Option<crate::history::HistoryConfig>,
     /// Seed of network init, exploration noise and minibatch sampling.
     pub seed: u64,
 }
@@ -45,6 +53,8 @@ impl Default for SacConfig {
             target_entropy: None,
             actor: ActorArch::default(),
             critic_hidden: paper_critic_hidden(),
+            critic_cols: None,
+            history: None,
             seed: 1,
         }
     }

@@ -16,8 +16,8 @@ fn small_sac() -> (Sac, Vec<f32>, Vec<f32>) {
         replay: ReplayConfig { batch_size: N, ..ReplayConfig::default() },
         actor: ActorArch::Split {
             branches: vec![
-                BranchConfig { cols: vec![0..2], widths: vec![4] },
-                BranchConfig { cols: vec![2..5, 0..1], widths: vec![5] },
+                BranchConfig { cols: vec![0..2], widths: vec![4], conv: None },
+                BranchConfig { cols: vec![2..5, 0..1], widths: vec![5], conv: None },
             ],
             hidden: vec![6],
         },

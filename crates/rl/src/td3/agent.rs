@@ -270,6 +270,7 @@ impl Td3 {
             &self.cfg.actor,
             norm,
             extra,
+            None,
         )
     }
 }
