@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The blind floor of the walk's vertical std (docs/experiments.md, session 7).
+"""The blind floor of the walk's vertical std (docs/experiments/walk.md, EXP-walk-06).
 
 The evaluator's vertical std is the spread of z - g(torso): the torso's height above the ground
 point under it. No foot ever stands under the torso, so a blind robot can know g(torso) only by

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Can a blind detector tell a front foot that stands on nothing? (docs/experiments.md, session 8)
+"""Can a blind detector tell a front foot that stands on nothing? (docs/experiments/pit.md, EXP-pit-19)
 
 Fits one logistic regression per front leg on proprioception only (servo tracking errors and joint
 speeds of the leg, IMU gyro, accelerometer, roll and pitch, the encoder foot height against the

@@ -88,7 +88,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             // The tripod steered by the pit reflex, with a zero residual (so the action ranges
             // do not matter). Its default gait is the shipped pit policy's: short, quick steps, so
             // that a foot stands well inside the pit's approach ring before the rim
-            // (docs/experiments.md, sessions 6 and 8).
+            // (docs/experiments/pit.md, EXP-pit-13 and EXP-pit-18).
             let preset = a.preset.as_deref().unwrap_or("brisk");
             let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {

@@ -145,7 +145,7 @@ pub struct EnvConfig {
     pub action: ActionConfig,
     /// Termination.
     pub termination: TerminationConfig,
-    /// Optional tripod-gait prior for the action (ours, off by default; `gait_prior.rs`).
+    /// Optional tripod-gait prior for the action (not in the paper; off by default; `gait_prior.rs`).
     pub gait_prior: GaitPriorConfig,
 }
 

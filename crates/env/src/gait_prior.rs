@@ -1,9 +1,9 @@
-//! Optional gait prior — our addition, not the paper's: the policy's action becomes a residual
+//! Optional gait prior — not in the paper: the policy's action becomes a residual
 //! around the scripted tripod gait instead of around the neutral pose (eq. 13 with a moving
 //! centre), and the observation carries the gait's phase.
 //!
 //! Why: with eq. 13 around a fixed pose, SAC finds a gait that reaches the speed but rocks
-//! twice as much as the paper's (roll std 0.07 rad against 0.033, `docs/experiments.md`),
+//! twice as much as the paper's (roll std 0.07 rad against 0.033, docs/experiments/walk.md, EXP-walk-01),
 //! while the open-loop tripod gait already walks with 0.025 rad. A trajectory generator plus a
 //! learned residual (the "policies modulating trajectory generators" idea) starts from a
 //! smooth gait and leaves the policy to correct speed, heading and obstacles. Off by default.

@@ -1,4 +1,4 @@
-//! A blind pit reflex that steers the gait prior (ours, off by default: `gait_prior.reflex`).
+//! A blind pit reflex that steers the gait prior (not in the paper; off by default: `gait_prior.reflex`).
 //!
 //! It reads only the IMU's orientation (relative to the start heading, as observed). It walks
 //! straight, holding the start heading by differential stride; when the low-passed torso pitches
@@ -9,8 +9,8 @@
 //! is the pair of stride scales of [`hexapod_sim::gait::TripodGait::targets_steered`], so the
 //! policy's residual is centred on a gait that already detours.
 //!
-//! Why: with the tripod prior no pit policy learned to turn at the ring (docs/experiments.md,
-//! sessions 2–4). A reflex makes the detour a primitive the policy can refine, not a rare
+//! Why: with the tripod prior no pit policy learned to turn at the ring (docs/experiments/pit.md,
+//! EXP-pit-01 to EXP-pit-05). A reflex makes the detour a primitive the policy can refine, not a rare
 //! sequence of coordinated residuals exploration has to find. Its state (mode, side, heading
 //! error) is observed, so the MDP stays Markov. Thresholds were set by hand on validation seeds.
 

@@ -3,7 +3,7 @@
 //! into the action a policy would have to output, clipped to [−1, 1] as the env clips it. So the
 //! measured radius is a property of the MDP (gait prior, residual half-ranges), not of a learner.
 //! It explains why no pit policy with a 0.25 rad coxa residual could clear a centred pit
-//! (docs/experiments.md, session 4).
+//! (docs/experiments/pit.md, EXP-pit-04).
 
 use hexapod_sim::attitude::wrap_angle;
 use hexapod_sim::gait::TripodGait;

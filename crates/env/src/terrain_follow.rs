@@ -1,9 +1,9 @@
-//! Terrain following from remembered footholds — our addition, not the paper's.
+//! Terrain following from remembered footholds — not in the paper.
 //!
 //! Why: the walk's vertical std is the spread of the torso's height above the ground point under
 //! it. A body carried by its stance tripod holds its height above the plane of that tripod's
 //! feet, and that plane misses the ground under the torso by a few mm of relief: 3.6 mm of the
-//! shipped walk's 3.85 mm (docs/experiments.md, session 7). No foot ever stands under the torso,
+//! staged walk policy's 3.85 mm (docs/experiments/walk.md, EXP-walk-06). No foot ever stands under the torso,
 //! but the feet on each side stood, a moment ago, beside the point the torso is over now. Their
 //! footholds, interpolated along the walking direction and averaged across the two sides, estimate
 //! the ground there. The prior then raises or lowers the body by the gap between that estimate
@@ -34,7 +34,7 @@ pub struct FootholdMemory {
     /// Which legs' footholds estimate the ground: the corner legs, which stand closer to the
     /// torso's line than the middle ones (0.135 m against 0.195 m for the JetHexa). On the
     /// shipped walk's test paths the estimate misses the ground under the torso by 2.47 mm with
-    /// them, by 2.69 mm with all six (scripts/height-floor.py's rows, session 7).
+    /// them, by 2.69 mm with all six (scripts/height-floor.py's rows, EXP-walk-06).
     remembered: [bool; 6],
     max_lift: f64,
 }

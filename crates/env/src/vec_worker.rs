@@ -8,7 +8,7 @@
 //! Why not a rayon pool: one env's control step is ≈ 0.33 ms, and on the 2-core VM
 //! the pool's hand-over cost 40–70 µs per batched step at two threads and ≈ 0.1 ms at one
 //! (a one-thread pool still runs the work on its own thread): 13–17 % of the throughput
-//! (docs/experiments.md, session 8).
+//! (docs/experiments/env.md, EXP-env-01).
 
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};

@@ -1,4 +1,4 @@
-//! The gait prior (our addition): a zero residual walks the tripod gait, the phase is observed,
+//! The gait prior (not in the paper): a zero residual walks the tripod gait, the phase is observed,
 //! and a scripted controller's targets map to the same joint commands with or without it.
 
 use hexapod_env::config::ActionConfig;
@@ -91,7 +91,8 @@ fn random_start_phase_starts_either_tripod_and_is_off_by_default() {
     assert_eq!(random, (0..8).map(|s| start_cos(cfg.clone(), s)).collect::<Vec<_>>(), "seeded");
 }
 
-/// The steering probe's finding that session 4's pit configs rest on (docs/experiments.md): the
+/// The steering probe's finding that the reflex pit configs rest on (docs/experiments/pit.md,
+/// EXP-pit-04): the
 /// coxa residual bounds the tightest turn. With 0.25 rad the robot cannot cancel the gait's coxa
 /// sweep and turns on ≥ 0.4 m; with 0.6 rad, walking one side backwards turns it on < 0.2 m, inside
 /// the ≈ 0.23 m a centred pit needs from the first cue.

@@ -1,5 +1,5 @@
 //! Evaluation of the hexapod's episodes: metrics from per-step traces, statistics over episodes, the paper's
-//! figures (PNG + SVG) and a report page that puts our numbers next to the paper's.
+//! figures (PNG + SVG) and a report page that puts the measured numbers next to the paper's.
 //!
 //! Pure Rust, no MuJoCo: the environment fills a [`Trace`], everything here works from that.
 //!

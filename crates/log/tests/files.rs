@@ -215,9 +215,9 @@ fn malformed_csv_line_names_file_and_line() {
     let err = read_csv_scalars(&csv).expect_err("malformed");
     assert!(matches!(err, LogError::Parse { line: 3, .. }), "{err}");
     assert!(err.to_string().contains(&csv.display().to_string()), "{err}");
-    // Resuming onto a file that is not ours is refused.
+    // Resuming onto a file the logger did not write is refused.
     std::fs::write(&csv, "time,loss\n1,2\n").expect("write");
-    let err = ScalarLogger::create(tmp.path(), true).expect_err("not our header");
+    let err = ScalarLogger::create(tmp.path(), true).expect_err("not the logger's header");
     assert!(matches!(err, LogError::Parse { line: 1, .. }), "{err}");
 }
 

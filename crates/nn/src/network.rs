@@ -112,7 +112,7 @@ fn sizes(inp: usize, hidden: &[usize], out: Option<usize>) -> Vec<usize> {
 impl Network {
     /// Builds a network with ReLU hidden layers and `output` activation, PyTorch default init.
     pub fn new(spec: &NetSpec, output: Activation, rng: &mut impl Rng) -> Result<Self, NetError> {
-        // Our products split across our own pool; matrixmultiply's must stay single-threaded.
+        // The products split across the engine's own pool; matrixmultiply's must stay single-threaded.
         crate::gemm::disable_matrixmultiply_threading();
         let mut off = 0;
         let relu = Activation::Relu;

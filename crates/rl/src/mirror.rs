@@ -1,11 +1,11 @@
-//! Mirror-symmetry augmentation of off-policy data (our addition, not the paper's).
+//! Mirror-symmetry augmentation of off-policy data (not in the paper).
 //!
 //! A robot that is symmetric about its sagittal plane, on terrain whose distribution is too, has a
 //! mirror twin for every transition: reflect the state, the action and the next state, keep the
 //! reward. Storing both in replay doubles the data for free and, more to the point, leaves the
 //! learner no reason to prefer one side: a policy fitted to mirrored data cannot settle on a fixed
-//! detour to the left on ground that gives no cue, the failure `docs/experiments.md` records for
-//! the avoid tasks. The environment supplies the reflection (see [`crate::VecEnv::mirror`]).
+//! detour to the left on ground that gives no cue, the failure docs/experiments/slope.md records for
+//! the avoid tasks (EXP-slope-01; mirroring fixed it in EXP-slope-03). The environment supplies the reflection (see [`crate::VecEnv::mirror`]).
 
 use crate::RlError;
 

@@ -28,7 +28,7 @@ pub struct ReplayConfig {
     pub learning_starts: u64,
     /// Gradient steps per env transition (default 1, Algorithm 1).
     pub updates_per_step: usize,
-    /// Also store the left–right mirror image of every transition (default false; our addition,
+    /// Also store the left–right mirror image of every transition (default false; not in the paper,
     /// see [`crate::mirror`]). Needs an env with [`VecEnv::mirror`]; the buffer then fills twice as
     /// fast, while `learning_starts` and `updates_per_step` still count env transitions.
     pub mirror: bool,

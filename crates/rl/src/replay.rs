@@ -136,8 +136,8 @@ impl ReplayBuffer {
 }
 
 /// Only the `len` filled rows are saved (rows `len..` are never sampled): a 20k-step run's
-/// checkpoint no longer carries a 1M-row buffer of zeros (616 MB). Checkpoints written before
-/// session 8 hold all `capacity` rows and still load.
+/// checkpoint no longer carries a 1M-row buffer of zeros (616 MB; docs/experiments/learner.md,
+/// EXP-learner-04). Checkpoints of the older layout hold all `capacity` rows and still load.
 impl crate::checkpoint::Checkpoint for ReplayBuffer {
     fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
         let (c, o, a, n) = (self.capacity, self.obs_dim, self.act_dim, self.len);

@@ -115,7 +115,7 @@ fn sac_save_load_continue_equals_uninterrupted() {
 }
 
 /// A partly filled buffer saves only its filled rows, and loads back equal; so does a checkpoint
-/// in the format before session 8, which held every row of the capacity.
+/// in the older format, which held every row of the capacity (EXP-learner-04).
 #[test]
 fn a_partly_filled_buffer_saves_only_its_rows_and_old_checkpoints_still_load() {
     use hexapod_rl::checkpoint::{Checkpoint, TensorReader, TensorWriter};

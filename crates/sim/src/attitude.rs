@@ -1,4 +1,4 @@
-//! Orientation helpers: roll/pitch/yaw from MuJoCo's (w, x, y, z) quaternions.
+//! Orientation functions: roll/pitch/yaw from MuJoCo's (w, x, y, z) quaternions.
 
 /// Roll, pitch, yaw [rad] (intrinsic Z-Y-X) of a unit quaternion (w, x, y, z).
 pub fn rpy(q: [f64; 4]) -> [f64; 3] {

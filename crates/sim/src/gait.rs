@@ -58,14 +58,14 @@ impl TripodParams {
     /// 96 mm, period 0.4 s, step 20 mm): the pit reflex's gait. Footholds are ≈ 0.17 m apart at
     /// 0.4 m/s instead of ≈ 0.22 m, so on a pit's 0.25 m approach ring the deepest one before the
     /// rim is always ≥ 8 cm in, where the body tilts, not as little as 3 cm
-    /// (docs/experiments.md, session 6).
+    /// (docs/experiments/pit.md, EXP-pit-13).
     pub fn short_step() -> Self {
         Self { stride: 0.096, step_height: 0.02, period: 0.4, ..Self::fast() }
     }
 
     /// The same stride rate in still shorter, quicker steps (stride 80 mm, period 0.333 s, step
-    /// 20 mm): the pit reflex's gait since session 8. On 280 pit episodes the reflex alone put a
-    /// foot over the rim in 5 of them, against 14 with [`Self::short_step`] (docs/experiments.md).
+    /// 20 mm): the pit reflex's default gait. On 280 pit episodes the reflex alone put a
+    /// foot over the rim in 5 of them, against 14 with [`Self::short_step`] (docs/experiments/pit.md, EXP-pit-18).
     pub fn brisk() -> Self {
         Self { stride: 0.08, period: 0.333, ..Self::short_step() }
     }

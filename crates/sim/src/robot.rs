@@ -173,7 +173,7 @@ impl RobotSpec {
     /// The JetHexa with the numbers of `shared/facts/jethexa.md`.
     ///
     /// Middle-leg coxa at y = ±73.575 mm: the paper's Table 1 is the stated source of the
-    /// geometry we reproduce; the 73.535 mm of the public models differs by 0.04 mm, far
+    /// geometry reproduced here; the 73.535 mm of the public models differs by 0.04 mm, far
     /// below any effect on the dynamics.
     pub fn jethexa() -> Self {
         let d45 = std::f64::consts::FRAC_PI_4;

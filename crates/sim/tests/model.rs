@@ -56,7 +56,7 @@ fn coxa_joints_sit_at_table_1() {
 #[test]
 fn every_foot_points_outward_along_its_rest_direction() {
     // MuJoCo's own forward kinematics of the generated MJCF, against the leg's rest direction
-    // and against our analytic FK: catches legs whose hinge axes are built wrong.
+    // and against the analytic FK of `kinematics`: catches legs whose hinge axes are built wrong.
     let (spec, sim) = standing_sim();
     let q = neutral_pose(&spec).expect("neutral");
     let torso = sim.torso_pos();

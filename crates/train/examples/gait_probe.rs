@@ -1,5 +1,5 @@
 //! The scripted pit reflex (or the plain tripod) on a gait of any stride, period and step height:
-//! how the step length changes pit entries and the walk (docs/experiments.md, session 6). One
+//! how the step length changes pit entries and the walk (docs/experiments/pit.md, EXP-pit-13). One
 //! JSON line per call, summed over the episodes.
 //! `cargo run --release -p hexapod-train --example gait_probe -- TASK SEED EPISODES STRIDE PERIOD STEP_HEIGHT [tripod]`
 

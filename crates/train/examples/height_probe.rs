@@ -3,7 +3,7 @@
 //! that feels only its feet can at best hold a steady height above the plane through its six
 //! footholds; what is left is the gap between that plane and the ground under the torso, which
 //! relief smaller than the leg span opens. Per episode this prints the detrended std [mm] of
-//! the metric, of the height above the foot plane, and of the gap (docs/experiments.md, session 7).
+//! the metric, of the height above the foot plane, and of the gap (docs/experiments/walk.md, EXP-walk-06).
 //! With a fourth argument `rows` it prints per step the torso height, the ground under it and the
 //! ground under each foot and the feet's (x, y) [m], for fitting other estimators (scripts/height-floor.py).
 //! `cargo run --release -p hexapod-train --example height_probe -- POLICY.safetensors|tripod|prior SEED EPISODES [rows]`

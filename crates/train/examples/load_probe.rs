@@ -1,6 +1,6 @@
 //! Per-step, per-leg probe of the scripted pit reflex: gait phase, servo tracking errors and
 //! femur torque, the foot's height above the ground under it and its distance to the pit's rim.
-//! The session-6 analysis of where feet cross the rim (docs/experiments.md) comes from it.
+//! The analysis of where feet cross the rim (docs/experiments/pit.md, EXP-pit-12) comes from it.
 //! `cargo run --release -p hexapod-train --example load_probe -- TASK SEED EPISODES [fast|short] > out.csv`
 
 mod common;

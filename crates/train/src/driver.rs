@@ -53,7 +53,7 @@ pub struct RunSummary {
     pub env_steps: u64,
     /// Gradient steps (PPO: iterations).
     pub updates: u64,
-    /// Training wall-clock time over all sessions [s].
+    /// Training wall-clock time over the first run and every resumption [s].
     pub wall_s: f64,
     /// Best mean held-out evaluation return.
     pub best_eval_return: Option<f64>,

@@ -1,4 +1,4 @@
-//! The markdown page: figures, a comparison table per task (our runs next to the paper), and the full
+//! The markdown page: figures, a comparison table per task (the measured runs next to the paper), and the full
 //! statistics of every run.
 
 use std::fmt::Write as _;
@@ -121,7 +121,7 @@ pub fn report_markdown(inputs: &ReportInputs, figures: &[String], paper: &PaperR
         "# {}\n\n",
         if inputs.title.is_empty() { "Hexapod evaluation report" } else { &inputs.title }
     );
-    out.push_str("## Our numbers next to the paper's\n\n");
+    out.push_str("## Measured numbers next to the paper's\n\n");
     out.push_str(
         "Cells are mean ± sample std over episodes (counts: sum/episodes). Paper values: ≈ an approximate reading \
          of a figure or its text, ≤ a bound; sources below.\n\n",

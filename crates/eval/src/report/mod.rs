@@ -1,4 +1,4 @@
-//! The report: every figure there is data for, and `report.md` with our numbers next to the paper's.
+//! The report: every figure there is data for, and `report.md` with the measured numbers next to the paper's.
 
 mod inputs;
 mod markdown;

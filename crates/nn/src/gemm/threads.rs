@@ -5,7 +5,7 @@ use std::sync::Once;
 
 static SINGLE_THREADED_MM: Once = Once::new();
 
-/// Forces `matrixmultiply` to use a single thread (its own pool would compete with ours; the
+/// Forces `matrixmultiply` to use a single thread (its own pool would compete with the engine's; the
 /// thread count is [`Threads`]'s business). `matrixmultiply` reads `MATMUL_NUM_THREADS` once,
 /// at its first product, so this runs from [`crate::Network::new`] and [`Threads::new`].
 pub fn disable_matrixmultiply_threading() {

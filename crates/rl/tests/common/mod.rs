@@ -1,4 +1,4 @@
-//! Shared helpers of the learning tests.
+//! Shared pieces of the learning tests.
 #![allow(dead_code)]
 
 use hexapod_rl::{evaluate, ActorArch, OffPolicyAgent, OffPolicyTrainer, Pendulum, Policy, ReplayConfig};
