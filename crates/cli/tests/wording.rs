@@ -64,8 +64,8 @@ fn is_offending(word: &str, before: &[char], after: &[char]) -> bool {
     if word == "I" {
         return is_pronoun_i(after);
     }
-    let capitalised = word.chars().next().is_some_and(char::is_uppercase)
-        && word.chars().skip(1).all(char::is_lowercase);
+    let capitalised =
+        word.chars().next().is_some_and(char::is_uppercase) && word.chars().skip(1).all(char::is_lowercase);
     if !(word == lower || capitalised) || !FIRST_PERSON.contains(&lower.as_str()) {
         return false;
     }
@@ -93,16 +93,12 @@ fn workspace_root() -> PathBuf {
 
 /// The tracked files, relative to the root; a clear failure if git cannot list them.
 fn tracked_files(root: &Path) -> Vec<String> {
-    let out = Command::new("git")
-        .args(["ls-files", "-z"])
-        .current_dir(root)
-        .output()
-        .unwrap_or_else(|e| {
-            panic!(
-                "the wording check lists the tracked files with `git ls-files`, but git could not \
+    let out = Command::new("git").args(["ls-files", "-z"]).current_dir(root).output().unwrap_or_else(|e| {
+        panic!(
+            "the wording check lists the tracked files with `git ls-files`, but git could not \
                  be run ({e}); install git, or run the tests from a git checkout"
-            )
-        });
+        )
+    });
     assert!(
         out.status.success(),
         "`git ls-files` failed in {}: {}; the wording check needs a git checkout",
@@ -201,8 +197,5 @@ fn the_check_reports_file_and_line() {
     let files = ["note.md".to_owned(), "blob.bin".to_owned(), "session2/x.md".to_owned()];
     let found = offences(&dir, &files);
     std::fs::remove_dir_all(&dir).ok();
-    assert_eq!(
-        found,
-        ["note.md:2: [\"our\"]: our gait", "session2/x.md: the path uses [\"session2\"]"]
-    );
+    assert_eq!(found, ["note.md:2: [\"our\"]: our gait", "session2/x.md: the path uses [\"session2\"]"]);
 }
