@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Print the README's Fig. 8 table from the shipped training curves.
+"""Print the Fig. 8 table of docs/training.md from the shipped training curves.
 
     python3 scripts/curves-table.py policies/curves
 One row per walk run from scratch (the runs Fig. 8 plots): env steps, gradient steps, wall-clock,
