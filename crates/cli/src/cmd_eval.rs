@@ -58,6 +58,17 @@ fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
     serde_json::from_value(env.clone()).with_context(|| format!("`{}`: bad env config", path.display()))
 }
 
+/// The slices the policy's actor reads: recorded by the training that made it, or for files
+/// from before that record, every slice of its observation layout.
+fn actor_inputs(policy: &ExportedPolicy) -> Vec<String> {
+    let extra = &policy.meta.extra;
+    let listed = serde_json::from_value::<Vec<String>>(extra["actor_inputs"].clone()).ok();
+    listed.unwrap_or_else(|| {
+        let slices = extra["obs_layout"]["slices"].as_array().cloned().unwrap_or_default();
+        slices.iter().filter_map(|s| s["name"].as_str().map(String::from)).collect()
+    })
+}
+
 fn trace_path(base: &Path, k: usize) -> PathBuf {
     if k == 0 {
         return base.to_path_buf();
@@ -110,6 +121,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let mut ctrl = PolicyController { policy: &mut policy, name };
             let mut out = evaluate(&cfg, &mut ctrl, a.seed, a.episodes)?;
             out.0.policy = dir.display().to_string();
+            out.0.actor_inputs = actor_inputs(&policy);
             out
         }
         other => bail!("unknown --controller `{other}` (policy, tripod or reflex)"),

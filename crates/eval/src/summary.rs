@@ -100,6 +100,11 @@ pub struct EvalFile {
     /// written before it was recorded), so a failure can be traced to where the obstacle was.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub obstacles: Vec<crate::obstacle::Obstacle>,
+    /// The observation slices the evaluated actor reads (`history/<slice>` for its window), so
+    /// that anyone can check that nothing privileged is among them; empty for scripted
+    /// controllers and for files written before it was recorded.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub actor_inputs: Vec<String>,
     /// Per-key statistics over `episodes`.
     pub summary: Summary,
 }
@@ -122,6 +127,7 @@ impl EvalFile {
             params,
             episodes,
             obstacles: Vec::new(),
+            actor_inputs: Vec::new(),
             summary,
         })
     }
