@@ -80,11 +80,11 @@ impl Learner {
                     ..cfg.td3.clone()
                 };
                 let trainer = OffPolicyTrainer::new(tc.replay.clone(), env, seed)?;
-                Learner::Td3(Box::new(Td3::new(tc, o, 18, t)?), Box::new(trainer))
+                Learner::Td3(Box::new(Td3::new(tc, o, a, t)?), Box::new(trainer))
             }
             Algo::Ppo => {
                 let pc = hexapod_rl::PpoConfig { seed, ..cfg.ppo.clone() };
-                let ppo = Ppo::new(pc, o, 18, env.inner().len())?;
+                let ppo = Ppo::new(pc, o, a, env.inner().len())?;
                 let trainer = PpoTrainer::new(&ppo, env, seed)?;
                 Learner::Ppo(Box::new(ppo), Box::new(trainer))
             }
