@@ -1,6 +1,7 @@
 //! Writing a terrain's files (PNG, sidecar, preview) atomically, and reading a height map back.
 //!
-//! `map.png` → `map.png` (16-bit heights), `map.json` (the [`Sidecar`]) and `map.preview.png` (shaded relief).
+//! `map.png` → `map.png` (16-bit heights), `map.json` (the [`Sidecar`], with the obstacles) and `map.preview.png`
+//! (shaded relief).
 //! Each file is first written in full to a hidden temporary file in the same directory and only then renamed
 //! over its final name, so a failure leaves no partial file behind (the temporaries are removed).
 
@@ -48,7 +49,7 @@ impl TerrainFiles {
 /// Writes the height-map PNG, its sidecar and the preview beside it, atomically; returns the stats.
 pub fn write_terrain_files(terrain: &Terrain, out_png: &Path) -> Result<TerrainStats> {
     let files = TerrainFiles::for_png(out_png)?;
-    let sidecar = Sidecar::for_heightmap(&terrain.heightmap);
+    let sidecar = Sidecar::for_terrain(terrain);
     let png = encode_png16(&terrain.heightmap, &sidecar)?;
     let preview = encode_preview_png(terrain)?;
     write_all_atomic(&[

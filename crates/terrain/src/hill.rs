@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{check_range, Result};
 use crate::grid::GridParams;
 use crate::heightmap::Heightmap;
-use crate::obstacle::{obstacle_on_base, PlacementCheck};
+use crate::obstacle::{obstacles_on_base, Footprint, PlacementCheck};
 use crate::perlin::NoiseParams;
 use crate::range::SeedRange;
 use crate::seeds::{stream_rng, OBSTACLE_STREAM};
@@ -51,6 +51,55 @@ impl Default for HillShape {
     }
 }
 
+/// The size ranges of a hill without its placement: the `hill` table of a course (fields as in [`HillShape`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HillSize {
+    /// Height of the flat top above the surrounding ground [m]; default [0.18, 0.25]. Bounds [0.01, 1].
+    pub height_m: SeedRange,
+    /// Flank slope [deg]; default [35, 45]. Bounds [5, 80].
+    pub flank_slope_deg: SeedRange,
+    /// Radius of the flat top [m]; default [0.10, 0.25]. Bounds [0, 2].
+    pub top_radius_m: SeedRange,
+}
+
+impl Default for HillSize {
+    fn default() -> Self {
+        HillShape::default().size()
+    }
+}
+
+impl HillSize {
+    /// Checks every field; `prefix` is the dotted key of the table (`hill`).
+    pub fn validate(&self, prefix: &str) -> Result<()> {
+        let key = |f: &str| format!("{prefix}.{f}");
+        self.height_m.validate(&key("height_m"), 0.01, 1.0)?;
+        self.flank_slope_deg.validate(&key("flank_slope_deg"), 5.0, 80.0)?;
+        self.top_radius_m.validate(&key("top_radius_m"), 0.0, 2.0)
+    }
+
+    /// Largest base radius these ranges allow [m].
+    pub fn max_base_radius_m(&self) -> f64 {
+        self.top_radius_m.max + self.height_m.max / self.flank_slope_deg.min.to_radians().tan()
+    }
+
+    /// Smallest base radius these ranges allow [m].
+    pub fn min_base_radius_m(&self) -> f64 {
+        self.top_radius_m.min + self.height_m.min / self.flank_slope_deg.max.to_radians().tan()
+    }
+}
+
+impl HillShape {
+    /// The size ranges alone.
+    pub fn size(&self) -> HillSize {
+        HillSize {
+            height_m: self.height_m,
+            flank_slope_deg: self.flank_slope_deg,
+            top_radius_m: self.top_radius_m,
+        }
+    }
+}
+
 /// Parameters of the `hill` terrain.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -80,12 +129,10 @@ impl HillParams {
         self.grid.validate("grid")?;
         self.base.validate("base")?;
         let h = &self.hill;
-        h.height_m.validate("hill.height_m", 0.01, 1.0)?;
-        h.flank_slope_deg.validate("hill.flank_slope_deg", 5.0, 80.0)?;
-        h.top_radius_m.validate("hill.top_radius_m", 0.0, 2.0)?;
+        h.size().validate("hill")?;
         check_range("hill.base_blend_m", h.base_blend_m, 0.0, 1.0)?;
         check_range("hill.spawn_clear_m", h.spawn_clear_m, 0.0, 2.0)?;
-        let max_radius = h.top_radius_m.max + h.height_m.max / h.flank_slope_deg.min.to_radians().tan();
+        let max_radius = h.size().max_base_radius_m();
         PlacementCheck {
             prefix: "hill",
             centre_x: h.centre_x_m,
@@ -99,7 +146,8 @@ impl HillParams {
 }
 
 /// Ground truth of a generated hill, in world coordinates, heights relative to the surrounding ground (z = 0).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Hill {
     /// World (x, y) of the centre [m].
     pub centre_m: [f64; 2],
@@ -117,11 +165,21 @@ impl Hill {
     /// Draws a hill from the shape's ranges (order: centre x, centre y, height, slope, top radius).
     pub fn draw(shape: &HillShape, rng: &mut impl Rng) -> Self {
         let centre_m = [shape.centre_x_m.sample(rng), shape.centre_y_m.sample(rng)];
-        let height_m = shape.height_m.sample(rng);
-        let flank_slope_deg = shape.flank_slope_deg.sample(rng);
-        let top_radius_m = shape.top_radius_m.sample(rng);
+        Self::draw_at(&shape.size(), centre_m, rng)
+    }
+
+    /// Draws a hill of `size` centred at `centre_m` (order: height, slope, top radius).
+    pub fn draw_at(size: &HillSize, centre_m: [f64; 2], rng: &mut impl Rng) -> Self {
+        let height_m = size.height_m.sample(rng);
+        let flank_slope_deg = size.flank_slope_deg.sample(rng);
+        let top_radius_m = size.top_radius_m.sample(rng);
         let base_radius_m = top_radius_m + height_m / flank_slope_deg.to_radians().tan();
         Self { centre_m, height_m, flank_slope_deg, top_radius_m, base_radius_m }
+    }
+
+    /// The disc the hill occupies.
+    pub(crate) fn footprint(&self) -> Footprint {
+        Footprint { centre: self.centre_m, radius: self.base_radius_m }
     }
 
     /// Distance from `(x, y)` to the centre [m].
@@ -165,12 +223,11 @@ impl Hill {
 pub fn generate_hill(params: &HillParams, seed: u64) -> Result<(Heightmap, Hill)> {
     params.validate()?;
     let hill = Hill::draw(&params.hill, &mut stream_rng(seed, OBSTACLE_STREAM));
-    let map = obstacle_on_base(
+    let map = obstacles_on_base(
         &params.grid,
         &params.base,
         seed,
-        hill.centre_m,
-        hill.base_radius_m,
+        &[hill.footprint()],
         params.hill.base_blend_m,
         |x, y| hill.profile(x, y),
     )?;

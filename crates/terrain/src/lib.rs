@@ -1,5 +1,5 @@
 //! Seeded terrain for the blind-hexapod experiments: height maps, the four generators of the paper's Fig. 5
-//! (flat, perlin, hill/slope, pit), ground truth for evaluation, grayscale PNG I/O with a scale sidecar, a
+//! (flat, perlin, hill/slope, pit) and a course of several pits and hills, ground truth for evaluation, grayscale PNG I/O with a scale sidecar, a
 //! shaded-relief preview and `key=value` parameter overrides. No MuJoCo dependency: the scene code loads
 //! [`MujocoHfield`] into an `<hfield>`.
 //!
@@ -25,6 +25,7 @@
 //! ```
 #![warn(missing_docs)]
 
+mod course;
 mod error;
 mod files;
 mod grid;
@@ -43,6 +44,7 @@ mod sidecar;
 mod spec;
 mod stats;
 
+pub use course::{draw_course, generate_course, CourseLayout, CourseParams, MAX_COURSE_OBSTACLES};
 pub use error::{Result, TerrainError};
 pub use files::{
     read_heightmap, read_heightmap_with, write_heightmap_files, write_terrain_files, TerrainFiles,
@@ -50,10 +52,10 @@ pub use files::{
 pub use grid::GridParams;
 pub use heightmap::{HeightRange, Heightmap, MAX_SIDE, MAX_VERTICES};
 pub use hfield::{MujocoHfield, DEFAULT_BASE_Z, MIN_ELEVATION};
-pub use hill::{generate_hill, Hill, HillParams, HillShape};
+pub use hill::{generate_hill, Hill, HillParams, HillShape, HillSize};
 pub use overrides::{apply_overrides, spec_with_overrides};
 pub use perlin::{generate_perlin, NoiseParams, PerlinParams};
-pub use pit::{generate_pit, Pit, PitParams, PitShape};
+pub use pit::{generate_pit, Pit, PitParams, PitShape, PitSize};
 pub use png_io::{
     decode_grey_png, encode_png16, heightmap_from_grey, read_grey_png, GreyImage, MAX_PNG_BYTES,
 };

@@ -1,7 +1,8 @@
 //! What a hill and a pit share: a radially symmetric profile at a seeded position, on an optional perlin base
-//! that fades to zero towards the obstacle so that its footprint is exactly the profile.
+//! that fades to zero towards the obstacle so that its footprint is exactly the profile. A course puts several
+//! such profiles on one base, faded out around each.
 //!
-//! h(x, y) = base(x, y) · s((d − R)/b) + profile(x, y), with d the distance to the obstacle centre, R the footprint
+//! h(x, y) = base(x, y) · Πᵢ s((dᵢ − Rᵢ)/b) + Σᵢ profileᵢ(x, y), with dᵢ the distance to obstacle i's centre, Rᵢ its footprint
 //! radius (hill base / pit rim), b = `base_blend_m` and s the smoothstep. The slope limit of the base is enforced
 //! on every cell that lies wholly outside the footprint, blend ring included.
 
@@ -66,19 +67,35 @@ impl PlacementCheck<'_> {
     }
 }
 
-/// The base noise faded out inside `radius + blend` of `centre`, plus `profile`.
-pub(crate) fn obstacle_on_base(
+/// The disc an obstacle occupies, for fading the base noise out around it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Footprint {
+    /// World (x, y) of the centre [m].
+    pub centre: [f64; 2],
+    /// Radius of the disc [m].
+    pub radius: f64,
+}
+
+impl Footprint {
+    fn distance(&self, x: f64, y: f64) -> f64 {
+        (x - self.centre[0]).hypot(y - self.centre[1])
+    }
+}
+
+/// The base noise faded out inside `radius + blend` of every footprint, plus `profile`.
+pub(crate) fn obstacles_on_base(
     grid: &GridParams,
     base: &NoiseParams,
     seed: u64,
-    centre: [f64; 2],
-    radius: f64,
+    footprints: &[Footprint],
     blend: f64,
     profile: impl Fn(f64, f64) -> f64,
 ) -> Result<Heightmap> {
-    let dist = |x: f64, y: f64| (x - centre[0]).hypot(y - centre[1]);
-    let fade = |x: f64, y: f64| radial_fade(dist(x, y), radius, blend);
-    let walkable = |x: f64, y: f64| dist(x, y) > radius;
+    // A product over one footprint is that footprint's fade exactly (1·f = f), so the single-obstacle kinds
+    // keep their maps bit for bit.
+    let fade =
+        |x: f64, y: f64| footprints.iter().map(|f| radial_fade(f.distance(x, y), f.radius, blend)).product();
+    let walkable = |x: f64, y: f64| footprints.iter().all(|f| f.distance(x, y) > f.radius);
     let mut map = noise_map(grid, base, seed, fade, walkable)?;
     let cols = map.cols();
     let xs: Vec<f64> = (0..cols).map(|c| map.x_of_col(c)).collect();

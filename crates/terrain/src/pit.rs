@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{check_range, Result, TerrainError};
 use crate::grid::GridParams;
 use crate::heightmap::Heightmap;
-use crate::obstacle::{obstacle_on_base, PlacementCheck};
+use crate::obstacle::{obstacles_on_base, Footprint, PlacementCheck};
 use crate::perlin::NoiseParams;
 use crate::range::SeedRange;
 use crate::seeds::{stream_rng, OBSTACLE_STREAM};
@@ -61,6 +61,73 @@ impl Default for PitShape {
     }
 }
 
+/// The size ranges of a pit without its placement: the `pit` table of a course (fields as in [`PitShape`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PitSize {
+    /// Depth of the flat bottom below the rim [m]; default [0.15, 0.25]. Bounds [0.01, 1].
+    pub depth_m: SeedRange,
+    /// Radius of the rim [m]; default [0.30, 0.45]. Bounds [0.05, 2].
+    pub rim_radius_m: SeedRange,
+    /// Wall slope [deg]; default [55, 70]. Bounds [5, 85]; the wall must fit inside the rim.
+    pub wall_slope_deg: SeedRange,
+    /// Width of the sloped approach ring outside the rim [m]; default 0.25. Range [0, 1].
+    pub approach_width_m: f64,
+    /// Slope of the approach ring [deg]; default 15. Range [0, 45].
+    pub approach_slope_deg: f64,
+}
+
+impl Default for PitSize {
+    fn default() -> Self {
+        PitShape::default().size()
+    }
+}
+
+impl PitSize {
+    /// Checks every field; `prefix` is the dotted key of the table (`pit`).
+    pub fn validate(&self, prefix: &str) -> Result<()> {
+        let key = |f: &str| format!("{prefix}.{f}");
+        self.depth_m.validate(&key("depth_m"), 0.01, 1.0)?;
+        self.rim_radius_m.validate(&key("rim_radius_m"), 0.05, 2.0)?;
+        self.wall_slope_deg.validate(&key("wall_slope_deg"), 5.0, 85.0)?;
+        check_range(&key("approach_width_m"), self.approach_width_m, 0.0, 1.0)?;
+        check_range(&key("approach_slope_deg"), self.approach_slope_deg, 0.0, 45.0)?;
+        let wall_width = self.depth_m.max / self.wall_slope_deg.min.to_radians().tan();
+        if wall_width > self.rim_radius_m.min {
+            let reason = format!(
+                "a wall {:.3} m wide (deepest pit at the gentlest wall) does not fit inside the smallest rim \
+                 radius {} m",
+                wall_width, self.rim_radius_m.min
+            );
+            return Err(TerrainError::param(&key("depth_m"), self.depth_m, reason));
+        }
+        Ok(())
+    }
+
+    /// Largest footprint radius these ranges allow, approach ring included [m].
+    pub fn max_outer_radius_m(&self) -> f64 {
+        self.rim_radius_m.max + self.approach_width_m
+    }
+
+    /// Smallest footprint radius these ranges allow, approach ring included [m].
+    pub fn min_outer_radius_m(&self) -> f64 {
+        self.rim_radius_m.min + self.approach_width_m
+    }
+}
+
+impl PitShape {
+    /// The size ranges alone.
+    pub fn size(&self) -> PitSize {
+        PitSize {
+            depth_m: self.depth_m,
+            rim_radius_m: self.rim_radius_m,
+            wall_slope_deg: self.wall_slope_deg,
+            approach_width_m: self.approach_width_m,
+            approach_slope_deg: self.approach_slope_deg,
+        }
+    }
+}
+
 /// Parameters of the `pit` terrain.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -89,27 +156,14 @@ impl PitParams {
         self.grid.validate("grid")?;
         self.base.validate("base")?;
         let p = &self.pit;
-        p.depth_m.validate("pit.depth_m", 0.01, 1.0)?;
-        p.rim_radius_m.validate("pit.rim_radius_m", 0.05, 2.0)?;
-        p.wall_slope_deg.validate("pit.wall_slope_deg", 5.0, 85.0)?;
-        check_range("pit.approach_width_m", p.approach_width_m, 0.0, 1.0)?;
-        check_range("pit.approach_slope_deg", p.approach_slope_deg, 0.0, 45.0)?;
+        p.size().validate("pit")?;
         check_range("pit.base_blend_m", p.base_blend_m, 0.0, 1.0)?;
         check_range("pit.spawn_clear_m", p.spawn_clear_m, 0.0, 2.0)?;
-        let wall_width = p.depth_m.max / p.wall_slope_deg.min.to_radians().tan();
-        if wall_width > p.rim_radius_m.min {
-            let reason = format!(
-                "a wall {:.3} m wide (deepest pit at the gentlest wall) does not fit inside the smallest rim \
-                 radius {} m",
-                wall_width, p.rim_radius_m.min
-            );
-            return Err(TerrainError::param("pit.depth_m", p.depth_m, reason));
-        }
         PlacementCheck {
             prefix: "pit",
             centre_x: p.centre_x_m,
             centre_y: p.centre_y_m,
-            max_radius: p.rim_radius_m.max + p.approach_width_m,
+            max_radius: p.size().max_outer_radius_m(),
             blend: p.base_blend_m,
             spawn_clear: p.spawn_clear_m,
         }
@@ -118,7 +172,8 @@ impl PitParams {
 }
 
 /// Ground truth of a generated pit, in world coordinates, depths relative to the surrounding ground (z = 0).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Pit {
     /// World (x, y) of the centre [m].
     pub centre_m: [f64; 2],
@@ -140,11 +195,16 @@ impl Pit {
     /// Draws a pit from the shape's ranges (order: centre x, centre y, depth, rim radius, wall slope).
     pub fn draw(shape: &PitShape, rng: &mut impl Rng) -> Self {
         let centre_m = [shape.centre_x_m.sample(rng), shape.centre_y_m.sample(rng)];
-        let depth_m = shape.depth_m.sample(rng);
-        let rim_radius_m = shape.rim_radius_m.sample(rng);
-        let wall_slope_deg = shape.wall_slope_deg.sample(rng);
+        Self::draw_at(&shape.size(), centre_m, rng)
+    }
+
+    /// Draws a pit of `size` centred at `centre_m` (order: depth, rim radius, wall slope).
+    pub fn draw_at(size: &PitSize, centre_m: [f64; 2], rng: &mut impl Rng) -> Self {
+        let depth_m = size.depth_m.sample(rng);
+        let rim_radius_m = size.rim_radius_m.sample(rng);
+        let wall_slope_deg = size.wall_slope_deg.sample(rng);
         let bottom_radius_m = (rim_radius_m - depth_m / wall_slope_deg.to_radians().tan()).max(0.0);
-        let (approach_width_m, approach_slope_deg) = (shape.approach_width_m, shape.approach_slope_deg);
+        let (approach_width_m, approach_slope_deg) = (size.approach_width_m, size.approach_slope_deg);
         Self {
             centre_m,
             depth_m,
@@ -154,6 +214,11 @@ impl Pit {
             approach_width_m,
             approach_slope_deg,
         }
+    }
+
+    /// The disc the pit occupies, approach ring included.
+    pub(crate) fn footprint(&self) -> Footprint {
+        Footprint { centre: self.centre_m, radius: self.outer_radius_m() }
     }
 
     /// How far the rim lies below the surrounding ground [m]: the approach ring's drop.
@@ -212,12 +277,11 @@ impl Pit {
 pub fn generate_pit(params: &PitParams, seed: u64) -> Result<(Heightmap, Pit)> {
     params.validate()?;
     let pit = Pit::draw(&params.pit, &mut stream_rng(seed, OBSTACLE_STREAM));
-    let map = obstacle_on_base(
+    let map = obstacles_on_base(
         &params.grid,
         &params.base,
         seed,
-        pit.centre_m,
-        pit.outer_radius_m(),
+        &[pit.footprint()],
         params.pit.base_blend_m,
         |x, y| pit.profile(x, y),
     )?;

@@ -1,6 +1,6 @@
 //! A small shaded-relief RGB preview: hypsometric colours (blue low → green → tan → white high) lit from the
 //! north-west (upper left) at 45°, with 3× vertical exaggeration so that gentle perlin ground shows. Top of the
-//! image is +y, like the height-map PNG. The obstacle footprint is outlined in red and the spawn (origin)
+//! image is +y, like the height-map PNG. Every obstacle's footprint (pit rim, hill base) is outlined in red and the spawn (origin)
 //! marked with a black cross.
 
 use crate::error::{Result, TerrainError};
@@ -23,7 +23,7 @@ pub struct RgbImage {
     pub rgb: Vec<u8>,
 }
 
-/// The shaded relief of `terrain`, with the obstacle outline and spawn marker.
+/// The shaded relief of `terrain`, with the obstacle outlines and spawn marker.
 pub fn shaded_relief(terrain: &Terrain) -> RgbImage {
     let map = &terrain.heightmap;
     let step = map.rows().max(map.cols()).div_ceil(PREVIEW_MAX_SIDE);
@@ -78,13 +78,14 @@ fn marks(terrain: &Terrain, x: f64, y: f64, pixel: f64) -> Mark {
     if (x.abs() < 0.6 * pixel && y.abs() <= arm) || (y.abs() < 0.6 * pixel && x.abs() <= arm) {
         return Mark::Spawn;
     }
-    let (centre, radius) = match &terrain.obstacle {
-        Some(Obstacle::Hill(h)) => (h.centre_m, h.base_radius_m),
-        Some(Obstacle::Pit(p)) => (p.centre_m, p.rim_radius_m),
-        None => return Mark::None,
-    };
-    let d = (x - centre[0]).hypot(y - centre[1]);
-    if (d - radius).abs() < 0.5 * pixel {
+    let outlined = terrain.obstacles.iter().any(|o| {
+        let (centre, radius) = match o {
+            Obstacle::Hill(h) => (h.centre_m, h.base_radius_m),
+            Obstacle::Pit(p) => (p.centre_m, p.rim_radius_m),
+        };
+        ((x - centre[0]).hypot(y - centre[1]) - radius).abs() < 0.5 * pixel
+    });
+    if outlined {
         Mark::Outline
     } else {
         Mark::None

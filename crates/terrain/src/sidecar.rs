@@ -9,6 +9,8 @@
 //! picture is a top view with x to the right and y up, which is also how MuJoCo reads a PNG given as
 //! `<hfield file=...>` (it flips the image rows into its row-0-at-−y data). `rows`/`cols` are optional (a
 //! hand-written sidecar for the paper's images may omit them); when present they must match the image.
+//! `obstacles` lists the generated terrain's hills and pits (their ground truth, as [`crate::Obstacle`]
+//! serialises it: `{"kind": "pit", "centre_m": [1.2, 0.1], ...}`), in order along +x; absent without any.
 
 use std::path::{Path, PathBuf};
 
@@ -16,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, TerrainError};
 use crate::heightmap::Heightmap;
+use crate::spec::{Obstacle, Terrain};
 
 /// What the sidecar's `convention` field says, for a reader without this crate.
 pub const CONVENTION: &str = "height = pos[2] + grey/(2^bits-1)*size[2]; size = MuJoCo <hfield size> \
@@ -38,6 +41,9 @@ pub struct Sidecar {
     /// Free-text statement of the convention (informational).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub convention: Option<String>,
+    /// Ground truth of the terrain's hills and pits, in order along +x; empty (and not written) without any.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub obstacles: Vec<Obstacle>,
 }
 
 impl Sidecar {
@@ -51,7 +57,13 @@ impl Sidecar {
             rows: Some(map.rows()),
             cols: Some(map.cols()),
             convention: Some(CONVENTION.to_string()),
+            obstacles: Vec::new(),
         }
+    }
+
+    /// The scale of [`Sidecar::for_heightmap`] plus the terrain's obstacles.
+    pub fn for_terrain(terrain: &Terrain) -> Self {
+        Self { obstacles: terrain.obstacles.clone(), ..Self::for_heightmap(&terrain.heightmap) }
     }
 
     /// The sidecar path for a PNG path: `map.png` → `map.json`.
@@ -79,6 +91,14 @@ impl Sidecar {
         for (field, n) in [("rows", self.rows), ("cols", self.cols)] {
             if n.is_some_and(|n| n < 2) {
                 return Err(sidecar_error(path, field, "needs at least 2 pixels"));
+            }
+        }
+        for (i, o) in self.obstacles.iter().enumerate() {
+            let [x, y] = o.centre_m();
+            let r = o.footprint_radius_m();
+            if !(x.is_finite() && y.is_finite() && r.is_finite() && r > 0.0) {
+                let reason = format!("centre ({x}, {y}) and footprint radius {r} must be finite, radius > 0");
+                return Err(sidecar_error(path, &format!("obstacles[{i}]"), reason));
             }
         }
         Ok(())

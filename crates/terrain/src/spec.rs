@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::course::{generate_course, CourseParams};
 use crate::error::{Result, TerrainError};
 use crate::grid::GridParams;
 use crate::heightmap::Heightmap;
@@ -9,7 +10,7 @@ use crate::hill::{generate_hill, Hill, HillParams};
 use crate::perlin::{generate_perlin, PerlinParams};
 use crate::pit::{generate_pit, Pit, PitParams};
 
-/// The four terrain kinds (`flat | perlin | hill | pit` on the command line).
+/// The terrain kinds (`flat | perlin | hill | pit | course` on the command line).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum TerrainKind {
@@ -21,12 +22,14 @@ pub enum TerrainKind {
     Hill,
     /// A pit too deep to step out of, optionally on perlin ground.
     Pit,
+    /// Two or three pits and hills one after the other, on perlin ground.
+    Course,
 }
 
 impl TerrainKind {
     /// Every kind, in CLI order.
-    pub const ALL: [TerrainKind; 4] =
-        [TerrainKind::Flat, TerrainKind::Perlin, TerrainKind::Hill, TerrainKind::Pit];
+    pub const ALL: [TerrainKind; 5] =
+        [TerrainKind::Flat, TerrainKind::Perlin, TerrainKind::Hill, TerrainKind::Pit, TerrainKind::Course];
 
     /// The lowercase name (`"perlin"`, ...).
     pub fn name(self) -> &'static str {
@@ -35,6 +38,7 @@ impl TerrainKind {
             TerrainKind::Perlin => "perlin",
             TerrainKind::Hill => "hill",
             TerrainKind::Pit => "pit",
+            TerrainKind::Course => "course",
         }
     }
 }
@@ -51,7 +55,7 @@ impl std::str::FromStr for TerrainKind {
         Self::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| TerrainError::param("kind", s, "must be one of flat, perlin, hill, pit"))
+            .ok_or_else(|| TerrainError::param("kind", s, "must be one of flat, perlin, hill, pit, course"))
     }
 }
 
@@ -75,10 +79,12 @@ pub enum TerrainSpec {
     Hill(HillParams),
     /// A pit.
     Pit(PitParams),
+    /// A course of pits and hills.
+    Course(CourseParams),
 }
 
-/// The obstacle of a generated terrain, for an evaluator.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// One obstacle of a generated terrain, for an evaluator.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Obstacle {
     /// A hill.
@@ -96,8 +102,9 @@ pub struct Terrain {
     pub seed: u64,
     /// The heights.
     pub heightmap: Heightmap,
-    /// The hill or pit, if any (its profile is exact: the base noise is faded out over its footprint).
-    pub obstacle: Option<Obstacle>,
+    /// Every hill and pit, in order along +x (none, one, or a course's several); each profile is exact: the
+    /// base noise is faded out over every footprint.
+    pub obstacles: Vec<Obstacle>,
 }
 
 impl TerrainSpec {
@@ -108,6 +115,7 @@ impl TerrainSpec {
             TerrainKind::Perlin => TerrainSpec::Perlin(PerlinParams::default()),
             TerrainKind::Hill => TerrainSpec::Hill(HillParams::default()),
             TerrainKind::Pit => TerrainSpec::Pit(PitParams::default()),
+            TerrainKind::Course => TerrainSpec::Course(CourseParams::default()),
         }
     }
 
@@ -118,6 +126,7 @@ impl TerrainSpec {
             TerrainSpec::Perlin(_) => TerrainKind::Perlin,
             TerrainSpec::Hill(_) => TerrainKind::Hill,
             TerrainSpec::Pit(_) => TerrainKind::Pit,
+            TerrainSpec::Course(_) => TerrainKind::Course,
         }
     }
 
@@ -128,65 +137,87 @@ impl TerrainSpec {
             TerrainSpec::Perlin(p) => p.validate(),
             TerrainSpec::Hill(p) => p.validate(),
             TerrainSpec::Pit(p) => p.validate(),
+            TerrainSpec::Course(p) => p.validate(),
         }
     }
 
     /// Generates the terrain: a pure function of the parameters and `seed`.
     pub fn generate(&self, seed: u64) -> Result<Terrain> {
-        let (heightmap, obstacle) = match self {
+        let (heightmap, obstacles) = match self {
             TerrainSpec::Flat(p) => {
                 p.grid.validate("grid")?;
-                (p.grid.build(|_, _| 0.0)?, None)
+                (p.grid.build(|_, _| 0.0)?, Vec::new())
             }
-            TerrainSpec::Perlin(p) => (generate_perlin(p, seed)?, None),
+            TerrainSpec::Perlin(p) => (generate_perlin(p, seed)?, Vec::new()),
             TerrainSpec::Hill(p) => {
                 let (map, hill) = generate_hill(p, seed)?;
-                (map, Some(Obstacle::Hill(hill)))
+                (map, vec![Obstacle::Hill(hill)])
             }
             TerrainSpec::Pit(p) => {
                 let (map, pit) = generate_pit(p, seed)?;
-                (map, Some(Obstacle::Pit(pit)))
+                (map, vec![Obstacle::Pit(pit)])
             }
+            TerrainSpec::Course(p) => generate_course(p, seed)?,
         };
-        Ok(Terrain { kind: self.kind(), seed, heightmap, obstacle })
+        Ok(Terrain { kind: self.kind(), seed, heightmap, obstacles })
+    }
+
+    /// The map extent and resolution.
+    pub fn grid(&self) -> &GridParams {
+        match self {
+            TerrainSpec::Flat(p) => &p.grid,
+            TerrainSpec::Perlin(p) => &p.grid,
+            TerrainSpec::Hill(p) => &p.grid,
+            TerrainSpec::Pit(p) => &p.grid,
+            TerrainSpec::Course(p) => &p.grid,
+        }
     }
 }
 
 impl Terrain {
-    /// The pit, if this terrain has one.
+    /// The first pit, if this terrain has one.
     pub fn pit(&self) -> Option<&Pit> {
-        match &self.obstacle {
-            Some(Obstacle::Pit(p)) => Some(p),
-            _ => None,
-        }
+        self.pits().next()
     }
 
-    /// The hill, if this terrain has one.
+    /// The first hill, if this terrain has one.
     pub fn hill(&self) -> Option<&Hill> {
-        match &self.obstacle {
-            Some(Obstacle::Hill(h)) => Some(h),
-            _ => None,
-        }
+        self.hills().next()
     }
 
-    /// Whether `(x, y)` is inside the pit's rim (false without a pit).
+    /// Every pit, in order along +x.
+    pub fn pits(&self) -> impl Iterator<Item = &Pit> {
+        self.obstacles.iter().filter_map(|o| match o {
+            Obstacle::Pit(p) => Some(p),
+            Obstacle::Hill(_) => None,
+        })
+    }
+
+    /// Every hill, in order along +x.
+    pub fn hills(&self) -> impl Iterator<Item = &Hill> {
+        self.obstacles.iter().filter_map(|o| match o {
+            Obstacle::Hill(h) => Some(h),
+            Obstacle::Pit(_) => None,
+        })
+    }
+
+    /// Whether `(x, y)` is inside the rim of any pit (false without a pit).
     pub fn inside_pit(&self, x: f64, y: f64) -> bool {
-        self.pit().is_some_and(|p| p.contains(x, y))
+        self.pits().any(|p| p.contains(x, y))
     }
 
-    /// Whether `(x, y)` is over the part of the hill at least `z_threshold` [m] above the surrounding ground
+    /// Whether `(x, y)` is over the part of any hill at least `z_threshold` [m] above the surrounding ground
     /// (false without a hill); `z_threshold = 0` is the whole footprint.
     pub fn on_hill(&self, x: f64, y: f64, z_threshold: f64) -> bool {
-        self.hill().is_some_and(|h| h.on_hill(x, y, z_threshold))
+        self.hills().any(|h| h.on_hill(x, y, z_threshold))
     }
 
-    /// Whether `(x, y)` is on the obstacle's footprint (hill base, or the pit with its approach ring: the
+    /// Whether `(x, y)` is on any obstacle's footprint (hill base, or the pit with its approach ring: the
     /// designed slopes, not the base ground).
     pub fn in_obstacle(&self, x: f64, y: f64) -> bool {
-        match &self.obstacle {
-            Some(Obstacle::Hill(h)) => h.contains(x, y),
-            Some(Obstacle::Pit(p)) => p.distance(x, y) < p.outer_radius_m(),
-            None => false,
-        }
+        self.obstacles.iter().any(|o| match o {
+            Obstacle::Hill(h) => h.contains(x, y),
+            Obstacle::Pit(p) => p.distance(x, y) < p.outer_radius_m(),
+        })
     }
 }

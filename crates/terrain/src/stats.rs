@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use crate::spec::{Obstacle, Terrain, TerrainKind};
 
-/// What `hexapod terrain` prints: extent, height range, slopes and the obstacle.
+/// What `hexapod terrain` prints: extent, height range, slopes and the obstacles.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TerrainStats {
     /// Terrain kind.
@@ -29,10 +29,10 @@ pub struct TerrainStats {
     pub mean_height_m: f64,
     /// Steepest cell anywhere [deg].
     pub max_slope_deg: f64,
-    /// Steepest cell wholly outside the obstacle's footprint: the walkable ground [deg].
+    /// Steepest cell wholly outside every obstacle's footprint: the walkable ground [deg].
     pub max_walkable_slope_deg: f64,
-    /// The hill or pit, with its position and size.
-    pub obstacle: Option<Obstacle>,
+    /// Every hill and pit, with its position and size, in order along +x.
+    pub obstacles: Vec<Obstacle>,
 }
 
 impl Terrain {
@@ -53,7 +53,7 @@ impl Terrain {
             mean_height_m: range.mean,
             max_slope_deg: m.max_slope_deg(),
             max_walkable_slope_deg: m.max_slope_deg_where(|x, y| !self.in_obstacle(x, y)),
-            obstacle: self.obstacle.clone(),
+            obstacles: self.obstacles.clone(),
         }
     }
 }

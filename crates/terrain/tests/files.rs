@@ -44,8 +44,19 @@ fn sixteen_bit_round_trip_is_within_one_grey_level() {
         let level = sidecar.size[2] / 65535.0;
         let worst = m.heights().iter().zip(back.heights()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         assert!(worst <= level, "{kind}: error {worst} > one level {level}");
+        // serde_json reads a float back to within an ulp, not always bit for bit.
+        assert_eq!(sidecar.obstacles.len(), terrain.obstacles.len(), "{kind}: the sidecar carries the obstacles");
+        for (a, b) in sidecar.obstacles.iter().zip(&terrain.obstacles) {
+            let close = |u: f64, v: f64| (u - v).abs() <= 1e-12 * u.abs().max(1.0);
+            let same_kind = std::mem::discriminant(a) == std::mem::discriminant(b);
+            let (ca, cb) = (a.centre_m(), b.centre_m());
+            assert!(same_kind && close(ca[0], cb[0]) && close(ca[1], cb[1]), "{kind}: {a:?} vs {b:?}");
+            assert!(close(a.footprint_radius_m(), b.footprint_radius_m()), "{kind}: {a:?} vs {b:?}");
+        }
         let preview = read_png_info(&dir.join(format!("{kind}.preview.png")));
-        assert_eq!(preview, (png::ColorType::Rgb, m.cols() as u32, m.rows() as u32));
+        let step = m.rows().max(m.cols()).div_ceil(hexapod_terrain::PREVIEW_MAX_SIDE);
+        let side = |n: usize| n.div_ceil(step) as u32;
+        assert_eq!(preview, (png::ColorType::Rgb, side(m.cols()), side(m.rows())));
         let json = serde_json::to_value(&stats).expect("stats serialise");
         assert!(json["max_slope_deg"].is_number() && json["min_height_m"].is_number());
     }

@@ -17,8 +17,8 @@ fn same_seed_same_terrain_different_seed_different_terrain() {
             assert_eq!(a.heightmap, b.heightmap);
         } else {
             assert_ne!(a.heightmap.heights(), b.heightmap.heights(), "{kind}: seed ignored");
-            if a.obstacle.is_some() {
-                assert_ne!(a.obstacle, b.obstacle, "{kind}: same obstacle");
+            if !a.obstacles.is_empty() {
+                assert_ne!(a.obstacles, b.obstacles, "{kind}: same obstacle");
             }
         }
     }
@@ -41,7 +41,7 @@ fn perlin_stays_within_amplitude_and_slope_limit() {
 
 #[test]
 fn obstacle_terrains_are_walkable_outside_the_obstacle() {
-    for kind in [TerrainKind::Hill, TerrainKind::Pit] {
+    for kind in [TerrainKind::Hill, TerrainKind::Pit, TerrainKind::Course] {
         let spec =
             spec_with_overrides(kind, &["base.amplitude_m=0.05", "base.max_slope_deg=12"]).expect("valid");
         for seed in SEEDS {
