@@ -69,7 +69,7 @@ fn trace_path(base: &Path, k: usize) -> PathBuf {
 /// Run the evaluation; returns the eval JSON value.
 pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
     let task = TaskKind::parse(&a.task)
-        .with_context(|| format!("unknown --task `{}` (walk, avoid-pit, avoid-slope)", a.task))?;
+        .with_context(|| format!("unknown --task `{}` (walk, avoid-pit, avoid-slope, mixed)", a.task))?;
     if a.episodes == 0 || a.episodes > 10_000 {
         bail!("--episodes {} outside [1, 10000]", a.episodes);
     }
@@ -105,7 +105,13 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
                 a.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
             let path = policy_file(dir)?;
             let mut policy = ExportedPolicy::load(&path)?;
-            let cfg = EnvConfig { task, ..env_config_of(&policy, &path)? };
+            let trained = env_config_of(&policy, &path)?;
+            // On another task than its own, the policy meets that task's map and episode length.
+            let cfg = if trained.task == task {
+                trained
+            } else {
+                EnvConfig { task, terrain: None, episode_seconds: None, ..trained }
+            };
             let name = policy.meta.algo.clone();
             let mut ctrl = PolicyController { policy: &mut policy, name };
             let mut out = evaluate(&cfg, &mut ctrl, a.seed, a.episodes)?;

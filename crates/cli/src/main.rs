@@ -54,7 +54,7 @@ enum Command {
     },
     /// Generate a terrain height map: PNG, scale sidecar, preview; stats as JSON on stdout.
     Terrain {
-        /// perlin, hill, pit or flat.
+        /// perlin, hill, pit, course or flat.
         #[arg(long)]
         kind: String,
         /// Random seed.
@@ -87,7 +87,7 @@ enum Command {
         /// Policy folder (policies/<task>/ or a run folder) or policy file.
         #[arg(long)]
         policy: Option<PathBuf>,
-        /// walk, avoid-pit or avoid-slope.
+        /// walk, avoid-pit, avoid-slope or mixed.
         #[arg(long, default_value = "walk")]
         task: String,
         /// policy, tripod (open-loop gait) or reflex (scripted pit reflex).

@@ -19,7 +19,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 task: TaskKind::Walk,
                 gait_prior: GaitPriorConfig { enabled: true, ..Default::default() },
                 action: ActionConfig { coxa_scale, femur_scale: 0.15, tibia_scale: 0.15 },
-                episode_seconds: 6.0,
+                episode_seconds: Some(6.0),
                 ..Default::default()
             };
             let m = measure_turn(cfg, 7, stride_scale, 1.5)?;

@@ -104,7 +104,7 @@ fn time_free(cfg: &EnvConfig, acts: &[[f32; 18]]) -> Result<f64, EnvError> {
 /// Run the benchmark for `steps` control steps per measurement.
 pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
     // Long episodes so that no reset (terrain generation) falls inside a timed loop.
-    let cfg = EnvConfig { episode_seconds: 3600.0, ..EnvConfig::default() };
+    let cfg = EnvConfig { episode_seconds: Some(3600.0), ..EnvConfig::default() };
     let mut env = HexapodEnv::new(cfg.clone())?;
     env.reset(1)?;
     let acts = gait_actions(&env, steps)?;

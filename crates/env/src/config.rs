@@ -124,8 +124,9 @@ pub struct EnvConfig {
     pub velocity: VelocityMode,
     /// Control rate [Hz]. Default 50 (the stock robot's loop).
     pub control_hz: f64,
-    /// Episode length [s]; `truncated` after it. Default 10 (500 control steps).
-    pub episode_seconds: f64,
+    /// Episode length [s]; `truncated` after it. `None` → the task's default: 10 (500 control
+    /// steps), 15 on `mixed` ([`TaskKind::default_episode_seconds`]).
+    pub episode_seconds: Option<f64>,
     /// Neutral-pose settling before the first observation [control steps]. Default 10.
     pub settle_steps: usize,
     /// Probability that an episode of an avoid task has its obstacle [-]; otherwise the episode
@@ -157,7 +158,7 @@ impl Default for EnvConfig {
             v_target: 0.4,
             velocity: VelocityMode::Forward,
             control_hz: 50.0,
-            episode_seconds: 10.0,
+            episode_seconds: None,
             settle_steps: 10,
             obstacle_prob: 1.0,
             spawn_yaw: 0.0,
@@ -172,13 +173,18 @@ impl Default for EnvConfig {
 }
 
 impl EnvConfig {
+    /// Episode length [s]: `episode_seconds`, or the task's default when unset.
+    pub fn episode_seconds(&self) -> f64 {
+        self.episode_seconds.unwrap_or_else(|| self.task.default_episode_seconds())
+    }
+
     /// Check every numeric field's range; the error names the field.
     pub fn validate(&self) -> Result<(), crate::EnvError> {
         let n = &self.obs.noise;
         let checks = [
             ("v_target", self.v_target, 0.0, 2.0),
             ("control_hz", self.control_hz, 1.0, 500.0),
-            ("episode_seconds", self.episode_seconds, 0.02, 3600.0),
+            ("episode_seconds", self.episode_seconds(), 0.02, 3600.0),
             ("spawn_yaw", self.spawn_yaw, 0.0, std::f64::consts::PI),
             ("obstacle_prob", self.obstacle_prob, 0.0, 1.0),
             ("obs.ang_vel_scale", self.obs.ang_vel_scale, 0.0, 100.0),

@@ -72,7 +72,7 @@ impl HexapodEnv {
             amap: ActionMap::new(&spec, neutral, &cfg.action),
             prior,
             w_obstacle: cfg.reward.obstacle.unwrap_or_else(|| cfg.task.default_obstacle_weight()),
-            max_steps: (cfg.episode_seconds * cfg.control_hz).round() as usize,
+            max_steps: (cfg.episode_seconds() * cfg.control_hz).round() as usize,
             spec,
             cfg,
             sim,
@@ -131,7 +131,7 @@ impl HexapodEnv {
         // Drawn only below 1, so configs without the option keep their episode streams.
         let bare = self.cfg.obstacle_prob < 1.0 && rng.gen::<f64>() >= self.cfg.obstacle_prob;
         self.terrain = if bare {
-            TaskKind::Walk.default_terrain().generate(terrain_seed)?
+            TaskKind::bare_terrain(&self.terrain_spec).generate(terrain_seed)?
         } else {
             self.terrain_spec.generate(terrain_seed)?
         };

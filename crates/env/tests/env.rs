@@ -95,7 +95,7 @@ fn same_seed_same_actions_are_bit_identical_on_one_and_two_threads() {
 /// episodes auto-resetting inside the workers.
 #[test]
 fn uneven_slices_on_three_threads_match_one_thread() {
-    let cfg = EnvConfig { episode_seconds: 1.0, ..Default::default() };
+    let cfg = EnvConfig { episode_seconds: Some(1.0), ..Default::default() };
     let one = rollout(&cfg, 5, 1, 120);
     assert!(one.iter().any(|s| s.2.iter().skip(1).any(|&t| t)), "no episode ended in a worker's slice");
     assert_bit_identical(&one, &rollout(&cfg, 5, 3, 120));
@@ -135,7 +135,7 @@ fn a_fall_terminates_and_the_time_limit_truncates() {
     assert!(terminated, "tipped robot not detected as fallen");
 
     let mut env =
-        HexapodEnv::new(flat(EnvConfig { episode_seconds: 0.2, ..Default::default() })).expect("env");
+        HexapodEnv::new(flat(EnvConfig { episode_seconds: Some(0.2), ..Default::default() })).expect("env");
     env.reset(1).expect("reset");
     for k in 1..=10 {
         let s = env.step(&[0.0; 18]).expect("step");
@@ -204,7 +204,7 @@ fn obstacle_probability_leaves_some_episodes_bare_and_is_seeded() {
     let mut env = HexapodEnv::new(cfg.clone()).expect("env");
     let has = |env: &mut HexapodEnv, seed| {
         env.reset(seed).expect("reset");
-        env.terrain().obstacle.is_some()
+        !env.terrain().obstacles.is_empty()
     };
     let draws: Vec<bool> = (0..40).map(|s| has(&mut env, s)).collect();
     let n = draws.iter().filter(|h| **h).count();

@@ -101,7 +101,7 @@ fn the_coxa_residual_bounds_the_tightest_turn() {
     let cfg = |coxa_scale| EnvConfig {
         gait_prior: GaitPriorConfig { enabled: true, ..Default::default() },
         action: ActionConfig { coxa_scale, femur_scale: 0.15, tibia_scale: 0.15 },
-        episode_seconds: 4.0,
+        episode_seconds: Some(4.0),
         ..Default::default()
     };
     let tightest = |coxa_scale| {
@@ -129,7 +129,7 @@ fn the_reflex_triggers_on_the_pit_and_not_on_bare_ground() {
         let cfg = EnvConfig {
             task,
             gait_prior: GaitPriorConfig { enabled: true, reflex: true, ..Default::default() },
-            episode_seconds: 3.0,
+            episode_seconds: Some(3.0),
             ..Default::default()
         };
         let mut env = HexapodEnv::new(cfg).expect("env");

@@ -4,7 +4,8 @@
 //! a never-reached `time_to_target_s` counts in `missing`), the mean, the sample standard deviation (n − 1) and a
 //! 95 % confidence interval of the mean, mean ± t₀.₉₇₅(n − 1)·std/√n (Student's t, exact for normally distributed
 //! episodes, conservative for few of them). Booleans count as 0/1, so their mean is a rate. The count keys
-//! (`falls`, `pit_entries`, `hill_climbed`, `passed_obstacle`, `success`) also carry their `sum`.
+//! (`falls`, `pit_entries`, `hill_climbed`, `passed_obstacle`, `success`, and on a course `obstacle_count`,
+//! `obstacles_passed`) also carry their `sum`. Lists (a course's per-obstacle records) are not summarised.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -17,7 +18,15 @@ use crate::metrics::{EpisodeMetrics, MetricParams, Task};
 use crate::stats::{mean, std_sample, t975};
 
 /// Keys whose per-episode values are counts, summed in the summary.
-pub const COUNT_KEYS: [&str; 5] = ["falls", "pit_entries", "hill_climbed", "passed_obstacle", "success"];
+pub const COUNT_KEYS: [&str; 7] = [
+    "falls",
+    "pit_entries",
+    "hill_climbed",
+    "passed_obstacle",
+    "success",
+    "obstacle_count",
+    "obstacles_passed",
+];
 
 /// The statistics of one key over the episodes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,6 +58,7 @@ pub fn summarise(episodes: &[EpisodeMetrics]) -> Result<Summary> {
         for (key, v) in obj {
             let x = match v {
                 serde_json::Value::Bool(b) => Some(f64::from(u8::from(*b))),
+                serde_json::Value::Array(_) | serde_json::Value::Object(_) => continue,
                 other => other.as_f64(),
             };
             values.entry(key.clone()).or_default().push(x);

@@ -27,24 +27,30 @@ fn curves(algo: &str, top: f64, seeds: u64) -> AlgoCurves {
     AlgoCurves { algo: algo.into(), seeds }
 }
 
-fn run(label: &str, phase: f64, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -> EvalRun {
-    let terrain = move |x: f64, y: f64| -> f64 {
-        match obstacle {
-            Obstacle::Pit { centre, rim_radius, .. } => {
-                let d = (x - centre[0]).hypot(y - centre[1]);
-                if d < rim_radius {
-                    -0.25 * (1.0 - (d / rim_radius).powi(2))
-                } else {
-                    rough(x, y) * 0.3
-                }
+/// Synthetic ground: each pit a bowl, each hill a cone, on rough ground.
+fn height(obstacle: &Obstacle, x: f64, y: f64) -> f64 {
+    match obstacle {
+        Obstacle::Pit { centre, rim_radius, .. } => {
+            let d = (x - centre[0]).hypot(y - centre[1]);
+            if d < *rim_radius {
+                -0.25 * (1.0 - (d / rim_radius).powi(2))
+            } else {
+                rough(x, y) * 0.3
             }
-            Obstacle::Hill { centre, base_radius, height } => {
-                let d = (x - centre[0]).hypot(y - centre[1]);
-                (height * (1.0 - d / base_radius)).max(0.0) + rough(x, y) * 0.3
-            }
-            Obstacle::None => rough(x, y),
         }
-    };
+        Obstacle::Hill { centre, base_radius, height } => {
+            let d = (x - centre[0]).hypot(y - centre[1]);
+            (height * (1.0 - d / base_radius)).max(0.0) + rough(x, y) * 0.3
+        }
+        Obstacle::Course { obstacles } => {
+            obstacles.iter().map(|o| height(o, x, y) - rough(x, y) * 0.3).sum::<f64>() + rough(x, y) * 0.3
+        }
+        Obstacle::None => rough(x, y),
+    }
+}
+
+fn run(label: &str, phase: f64, task: Task, obstacle: Obstacle, bend: impl Fn(f64) -> f64) -> EvalRun {
+    let terrain = |x: f64, y: f64| -> f64 { height(&obstacle, x, y) };
     let secs = if task == Task::Walk { 8.0 } else { 10.0 };
     let mut trace = walking(secs, phase, terrain, bend);
     for (i, r) in trace.rows.iter_mut().enumerate() {
@@ -64,6 +70,12 @@ fn detour(centre_x: f64, width: f64, side: f64) -> impl Fn(f64) -> f64 {
 fn report_writes_every_figure_non_empty() {
     let pit = Obstacle::Pit { centre: [1.6, 0.0], rim_radius: 0.35, approach_width: 0.0 };
     let hill = Obstacle::Hill { centre: [1.8, 0.05], base_radius: 0.45, height: 0.3 };
+    let course = Obstacle::Course {
+        obstacles: vec![
+            Obstacle::Pit { centre: [1.0, 0.1], rim_radius: 0.3, approach_width: 0.15 },
+            Obstacle::Hill { centre: [2.6, -0.1], base_radius: 0.4, height: 0.25 },
+        ],
+    };
     let inputs = ReportInputs {
         title: "Synthetic report".into(),
         training: vec![curves("SAC", 900.0, 3), curves("PPO", 600.0, 3), curves("TD3", 750.0, 2)],
@@ -72,6 +84,7 @@ fn report_writes_every_figure_non_empty() {
             run("tripod", 0.3, Task::Walk, Obstacle::None, |x| -0.02 * x),
             run("SAC", 0.15, Task::AvoidPit, pit, detour(1.6, 0.55, 1.0)),
             run("SAC", 0.45, Task::AvoidSlope, hill, detour(1.8, 0.65, -1.0)),
+            run("reflex", 0.2, Task::Mixed, course, detour(1.0, 0.6, -1.0)),
         ],
     };
     let dir = std::env::var_os("HEXAPOD_EVAL_REPORT_DIR")
@@ -87,6 +100,7 @@ fn report_writes_every_figure_non_empty() {
         "fig13_path_walk",
         "fig14_path_pit",
         "fig15_path_slope",
+        "fig_path_mixed",
     ];
     for stem in stems {
         for ext in ["png", "svg"] {
@@ -98,6 +112,7 @@ fn report_writes_every_figure_non_empty() {
     }
     let md = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
     assert!(md.contains("| **paper** |") && md.contains("![fig14_path_pit.png](fig14_path_pit.png)"));
+    assert!(md.contains("### `mixed`") && md.contains("obstacles passed"), "{md}");
     assert!(md.contains("0.033"), "paper's walk roll std in the table");
     let leftovers: Vec<_> = std::fs::read_dir(&dir)
         .expect("dir")

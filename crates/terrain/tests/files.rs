@@ -45,7 +45,11 @@ fn sixteen_bit_round_trip_is_within_one_grey_level() {
         let worst = m.heights().iter().zip(back.heights()).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         assert!(worst <= level, "{kind}: error {worst} > one level {level}");
         // serde_json reads a float back to within an ulp, not always bit for bit.
-        assert_eq!(sidecar.obstacles.len(), terrain.obstacles.len(), "{kind}: the sidecar carries the obstacles");
+        assert_eq!(
+            sidecar.obstacles.len(),
+            terrain.obstacles.len(),
+            "{kind}: the sidecar carries the obstacles"
+        );
         for (a, b) in sidecar.obstacles.iter().zip(&terrain.obstacles) {
             let close = |u: f64, v: f64| (u - v).abs() <= 1e-12 * u.abs().max(1.0);
             let same_kind = std::mem::discriminant(a) == std::mem::discriminant(b);

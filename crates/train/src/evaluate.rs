@@ -7,7 +7,7 @@ use hexapod_eval::{episode_metrics, EvalFile, MetricParams, Obstacle, Task, Trac
 use hexapod_rl::Policy;
 use hexapod_sim::gait::{TripodGait, TripodParams};
 use hexapod_sim::robot::RobotSpec;
-use hexapod_terrain::{Obstacle as TerrainObstacle, Terrain};
+use hexapod_terrain::{Obstacle as TerrainObstacle, Terrain, TerrainKind};
 
 use crate::TrainError;
 
@@ -83,18 +83,24 @@ impl Controller for PriorController {
     }
 }
 
-/// The evaluator's view of a generated terrain's obstacle.
+/// The evaluator's view of a generated terrain's obstacles: none, the pit or hill, or on a course terrain all
+/// of its obstacles as one [`Obstacle::Course`].
 pub fn obstacle_of(t: &Terrain) -> Obstacle {
-    match &t.obstacle {
-        None => Obstacle::None,
-        Some(TerrainObstacle::Pit(p)) => Obstacle::Pit {
+    let one = |o: &TerrainObstacle| match o {
+        TerrainObstacle::Pit(p) => Obstacle::Pit {
             centre: p.centre_m,
             rim_radius: p.rim_radius_m,
             approach_width: p.approach_width_m,
         },
-        Some(TerrainObstacle::Hill(h)) => {
+        TerrainObstacle::Hill(h) => {
             Obstacle::Hill { centre: h.centre_m, base_radius: h.base_radius_m, height: h.height_m }
         }
+    };
+    match (t.kind, t.obstacles.as_slice()) {
+        (_, []) => Obstacle::None,
+        (TerrainKind::Course, all) => Obstacle::Course { obstacles: all.iter().map(one).collect() },
+        (_, [o]) => one(o),
+        (_, all) => Obstacle::Course { obstacles: all.iter().map(one).collect() },
     }
 }
 
@@ -104,6 +110,7 @@ pub fn eval_task(t: TaskKind) -> Task {
         TaskKind::Walk => Task::Walk,
         TaskKind::AvoidPit => Task::AvoidPit,
         TaskKind::AvoidSlope => Task::AvoidSlope,
+        TaskKind::Mixed => Task::Mixed,
     }
 }
 

@@ -14,7 +14,7 @@ fn quick(total: u64) -> TrainConfig {
     cfg.checkpoint_every = 1000;
     cfg.eval_every = 1000;
     cfg.eval_episodes = 1;
-    cfg.env.episode_seconds = 2.0;
+    cfg.env.episode_seconds = Some(2.0);
     cfg
 }
 

@@ -1,5 +1,5 @@
-//! Figs. 13–15: the terrain as a shaded height map with contour lines, the centre-of-mass path(s) over it, and
-//! the pit rim or hill base drawn as a dashed circle. Equal scale on both axes; a colour bar gives the height.
+//! Figs. 13–15 (and the course's figure): the terrain as a shaded height map with contour lines, the
+//! centre-of-mass path(s) over it, and every pit rim and hill base drawn as a dashed circle. Equal scale on both axes; a colour bar gives the height.
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -47,7 +47,7 @@ pub struct TerrainMap {
     pub title: String,
     /// The terrain (validate it with [`HeightGrid::validate`] first).
     pub grid: HeightGrid,
-    /// Its obstacle, drawn as a dashed circle.
+    /// Its obstacle (or a course's obstacles), each drawn as a dashed circle.
     pub obstacle: Obstacle,
     /// One or more paths.
     pub paths: Vec<LabelledPath>,
@@ -144,32 +144,42 @@ impl TerrainMap {
             Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
         >,
     ) -> DrawResult<DB> {
-        let Some((c, r)) = self.obstacle.footprint() else { return Ok(()) };
-        let label = if matches!(self.obstacle, Obstacle::Pit { .. }) { "pit rim" } else { "hill base" };
-        let circle = |r: f64| -> Vec<(f64, f64)> {
-            (0..=144)
-                .map(|k| {
-                    let a = k as f64 / 144.0 * std::f64::consts::TAU;
-                    (c[0] + r * a.cos(), c[1] + r * a.sin())
-                })
-                .collect()
-        };
-        if let Obstacle::Pit { approach_width, .. } = self.obstacle {
-            if approach_width > 0.0 {
-                let style = RGBColor(220, 0, 0).mix(0.6).stroke_width(2);
-                chart
-                    .draw_series(DashedLineSeries::new(circle(r + approach_width), 6, 8, style))?
-                    .label("pit approach (ground falls to the rim)")
+        // One legend entry per kind of line, however many obstacles carry it.
+        let (mut approach_labelled, mut pit_labelled, mut hill_labelled) = (false, false, false);
+        for part in self.obstacle.parts() {
+            let Some((c, r)) = part.footprint() else { continue };
+            let circle = |r: f64| -> Vec<(f64, f64)> {
+                (0..=144)
+                    .map(|k| {
+                        let a = k as f64 / 144.0 * std::f64::consts::TAU;
+                        (c[0] + r * a.cos(), c[1] + r * a.sin())
+                    })
+                    .collect()
+            };
+            if let Obstacle::Pit { approach_width, .. } = *part {
+                if approach_width > 0.0 {
+                    let style = RGBColor(220, 0, 0).mix(0.6).stroke_width(2);
+                    let series =
+                        chart.draw_series(DashedLineSeries::new(circle(r + approach_width), 6, 8, style))?;
+                    if !std::mem::replace(&mut approach_labelled, true) {
+                        series
+                            .label("pit approach (ground falls to the rim)")
+                            .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], style));
+                    }
+                }
+            }
+            let ring = circle(r);
+            let style = RGBColor(220, 0, 0).stroke_width(4);
+            chart.draw_series(std::iter::once(PathElement::new(ring.clone(), WHITE.stroke_width(8))))?;
+            let series = chart.draw_series(DashedLineSeries::new(ring, 16, 10, style))?;
+            let is_pit = matches!(part, Obstacle::Pit { .. });
+            let labelled = if is_pit { &mut pit_labelled } else { &mut hill_labelled };
+            if !std::mem::replace(labelled, true) {
+                series
+                    .label(if is_pit { "pit rim" } else { "hill base" })
                     .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], style));
             }
         }
-        let ring = circle(r);
-        let style = RGBColor(220, 0, 0).stroke_width(4);
-        chart.draw_series(std::iter::once(PathElement::new(ring.clone(), WHITE.stroke_width(8))))?;
-        chart
-            .draw_series(DashedLineSeries::new(ring, 16, 10, style))?
-            .label(label)
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_ICON, y)], style));
         Ok(())
     }
 

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::course::{course_metrics, ObstacleMetrics};
 use super::motion::*;
 use super::obstacle::{hill_climbed, passed_obstacle, pit_entries};
 use super::params::MetricParams;
@@ -9,7 +10,8 @@ use crate::error::{EvalError, Result};
 use crate::obstacle::Obstacle;
 use crate::trace::Trace;
 
-/// The three tasks of the paper. Serialised (and parsed) as `walk`, `avoid-pit`, `avoid-slope`.
+/// The three tasks of the paper and a course of several obstacles. Serialised (and parsed) as `walk`,
+/// `avoid-pit`, `avoid-slope`, `mixed`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Task {
@@ -19,11 +21,13 @@ pub enum Task {
     AvoidPit,
     /// Walk past an impassable hill without climbing it.
     AvoidSlope,
+    /// Walk past every pit and hill of a course without entering or climbing any.
+    Mixed,
 }
 
 impl Task {
     /// Every task, in the paper's order.
-    pub const ALL: [Task; 3] = [Task::Walk, Task::AvoidPit, Task::AvoidSlope];
+    pub const ALL: [Task; 4] = [Task::Walk, Task::AvoidPit, Task::AvoidSlope, Task::Mixed];
 
     /// The CLI / JSON name.
     pub fn name(self) -> &'static str {
@@ -31,6 +35,7 @@ impl Task {
             Task::Walk => "walk",
             Task::AvoidPit => "avoid-pit",
             Task::AvoidSlope => "avoid-slope",
+            Task::Mixed => "mixed",
         }
     }
 }
@@ -38,10 +43,9 @@ impl Task {
 impl std::str::FromStr for Task {
     type Err = EvalError;
     fn from_str(s: &str) -> Result<Self> {
-        Task::ALL
-            .into_iter()
-            .find(|t| t.name() == s)
-            .ok_or_else(|| EvalError::Input(format!("unknown task `{s}` (walk, avoid-pit, avoid-slope)")))
+        Task::ALL.into_iter().find(|t| t.name() == s).ok_or_else(|| {
+            EvalError::Input(format!("unknown task `{s}` (walk, avoid-pit, avoid-slope, mixed)"))
+        })
     }
 }
 
@@ -75,18 +79,27 @@ pub struct EpisodeMetrics {
     pub vertical_acc_std_mps2: f64,
     /// 1 if the episode ended in a fall.
     pub falls: u32,
-    /// Pit entry events (0 without a pit).
+    /// Pit entry events (0 without a pit; on a course, summed over its pits).
     pub pit_entries: u32,
-    /// Whether the torso climbed the hill (false without a hill).
+    /// Whether the torso climbed the hill (false without a hill; on a course, any of its hills).
     pub hill_climbed: bool,
-    /// Whether the torso got beyond the obstacle; null without one.
+    /// Whether the torso got beyond the obstacle (on a course, beyond every one); null without one.
     pub passed_obstacle: Option<bool>,
+    /// On a course: its number of obstacles; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacle_count: Option<u32>,
+    /// On a course: how many of its obstacles the torso got beyond; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obstacles_passed: Option<u32>,
+    /// On a course: one record per obstacle, in order along the heading; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub course: Option<Vec<ObstacleMetrics>>,
     /// The task's success rule, see [`success`].
     pub success: bool,
 }
 
 /// Every metric of one episode. Errors if the trace is unusable or the obstacle does not fit the task
-/// (`avoid-pit` needs a pit, `avoid-slope` a hill).
+/// (`avoid-pit` needs a pit, `avoid-slope` a hill, `mixed` a course of at least one).
 pub fn episode_metrics(
     trace: &Trace,
     obstacle: &Obstacle,
@@ -98,6 +111,7 @@ pub fn episode_metrics(
         Task::Walk => true,
         Task::AvoidPit => matches!(obstacle, Obstacle::Pit { .. }),
         Task::AvoidSlope => matches!(obstacle, Obstacle::Hill { .. }),
+        Task::Mixed => matches!(obstacle, Obstacle::Course { .. }) && !obstacle.parts().is_empty(),
     };
     if !fits {
         return Err(EvalError::Input(format!(
@@ -123,8 +137,15 @@ pub fn episode_metrics(
         pit_entries: pit_entries(trace, obstacle),
         hill_climbed: hill_climbed(trace, obstacle, p.hill_climb_fraction),
         passed_obstacle: passed_obstacle(trace, obstacle),
+        obstacle_count: None,
+        obstacles_passed: None,
+        course: course_metrics(trace, obstacle, p.evasion_lateral_m, p.hill_climb_fraction),
         success: false,
     };
+    if let Some(course) = &m.course {
+        m.obstacle_count = Some(course.len() as u32);
+        m.obstacles_passed = Some(course.iter().filter(|o| o.passed).count() as u32);
+    }
     m.success = success(task, &m, p);
     Ok(m)
 }
@@ -132,7 +153,8 @@ pub fn episode_metrics(
 /// The task's success rule:
 /// - `walk`: no fall, speed error ≤ `walk_speed_error_max_mps`, lateral deviation ≤ `walk_lateral_max_m`;
 /// - `avoid-pit`: no fall, no pit entry, got past the pit;
-/// - `avoid-slope`: no fall, did not climb the hill, got past it.
+/// - `avoid-slope`: no fall, did not climb the hill, got past it;
+/// - `mixed`: no fall, no pit entry, no hill climbed, got past every obstacle.
 pub fn success(task: Task, m: &EpisodeMetrics, p: &MetricParams) -> bool {
     let upright = m.falls == 0;
     let passed = m.passed_obstacle == Some(true);
@@ -144,5 +166,6 @@ pub fn success(task: Task, m: &EpisodeMetrics, p: &MetricParams) -> bool {
         }
         Task::AvoidPit => upright && m.pit_entries == 0 && passed,
         Task::AvoidSlope => upright && !m.hill_climbed && passed,
+        Task::Mixed => upright && m.pit_entries == 0 && !m.hill_climbed && passed,
     }
 }

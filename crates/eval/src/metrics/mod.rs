@@ -1,11 +1,13 @@
 //! Per-episode metrics, each a small pure function of a [`Trace`](crate::Trace) (and the obstacle), and the
 //! [`EpisodeMetrics`] record that gathers them.
 
+mod course;
 mod episode;
 mod motion;
 mod obstacle;
 mod params;
 
+pub use course::{course_metrics, ObstacleMetrics};
 pub use episode::{episode_metrics, success, EpisodeMetrics, Task};
 pub use motion::{
     distance_m, evasion_onset_m, falls, lateral_deviation_max_m, mean_speed_mps, pitch_std_rad, roll_std_rad,

@@ -9,7 +9,7 @@ use crate::paper::PaperResults;
 use crate::summary::{Stat, COUNT_KEYS};
 
 /// Columns of the comparison table: (key, header with unit).
-const COLUMNS: [(&str, &str); 12] = [
+const COLUMNS: [(&str, &str); 13] = [
     ("mean_speed_mps", "speed [m/s]"),
     ("speed_error_mps", "speed error [m/s]"),
     ("time_to_target_s", "time to target [s]"),
@@ -21,6 +21,7 @@ const COLUMNS: [(&str, &str); 12] = [
     ("vertical_acc_std_mps2", "vert. acc. std [m/s²]"),
     ("pit_entries", "pit entries"),
     ("hill_climbed", "hill climbed"),
+    ("obstacles_passed", "obstacles passed"),
     ("success", "success"),
 ];
 
@@ -63,9 +64,10 @@ fn columns_for(task: Task) -> Vec<(&'static str, &'static str)> {
         .iter()
         .copied()
         .filter(|(k, _)| match *k {
-            "pit_entries" => task == Task::AvoidPit,
-            "hill_climbed" => task == Task::AvoidSlope,
+            "pit_entries" => matches!(task, Task::AvoidPit | Task::Mixed),
+            "hill_climbed" => matches!(task, Task::AvoidSlope | Task::Mixed),
             "evasion_onset_m" => task != Task::Walk,
+            "obstacles_passed" => task == Task::Mixed,
             _ => true,
         })
         .collect()

@@ -14,8 +14,9 @@ use crate::paper::PaperResults;
 /// - `fig08_training.{png,svg}` when there are training curves;
 /// - `fig09_speed`, `fig10_vertical_acc`, `fig11_roll`, `fig12_pitch` when any run has a trace, one line per
 ///   such run;
-/// - `fig13_path_walk`, `fig14_path_pit`, `fig15_path_slope` for each task with a run that has both a trace
-///   and a terrain: that run's terrain and obstacle, with the paths of every run of the task on the same terrain;
+/// - `fig13_path_walk`, `fig14_path_pit`, `fig15_path_slope`, `fig_path_mixed` for each task with a run that
+///   has both a trace and a terrain: that run's terrain and obstacles, with the paths of every run of the task on
+///   the same terrain;
 /// - `report.md`.
 ///
 /// Returns every path written, report last.
@@ -59,6 +60,7 @@ fn terrain_stem(task: Task) -> &'static str {
         Task::Walk => "fig13_path_walk",
         Task::AvoidPit => "fig14_path_pit",
         Task::AvoidSlope => "fig15_path_slope",
+        Task::Mixed => "fig_path_mixed",
     }
 }
 
@@ -79,11 +81,12 @@ fn terrain_figure(task: Task, runs: &[EvalRun]) -> Result<Option<TerrainMap>> {
             r.trace.as_ref().map(|t| LabelledPath::from_trace(format!("{} path of the torso", r.label), t))
         })
         .collect();
-    let number = match task {
-        Task::Walk => "13",
-        Task::AvoidPit => "14",
-        Task::AvoidSlope => "15",
+    let figure = match task {
+        Task::Walk => "Fig. 13",
+        Task::AvoidPit => "Fig. 14",
+        Task::AvoidSlope => "Fig. 15",
+        Task::Mixed => "Course",
     };
-    let title = format!("Fig. {number} – path of the centre of mass, {}", task.name());
-    Ok(Some(TerrainMap { title, grid: grid.clone(), obstacle: base.obstacle, paths }))
+    let title = format!("{figure} – path of the centre of mass, {}", task.name());
+    Ok(Some(TerrainMap { title, grid: grid.clone(), obstacle: base.obstacle.clone(), paths }))
 }

@@ -6,7 +6,7 @@ use hexapod_env::gait_prior::GaitPriorConfig;
 use hexapod_env::{EnvConfig, HexapodEnv, Step, TaskKind};
 use hexapod_sim::gait::TripodParams;
 use hexapod_sim::robot::RobotSpec;
-use hexapod_terrain::{Heightmap, Obstacle, Pit};
+use hexapod_terrain::{Heightmap, Pit};
 use hexapod_train::evaluate::eval_episode_seed;
 
 pub type Res<T> = Result<T, Box<dyn std::error::Error>>;
@@ -58,10 +58,7 @@ pub fn for_each_step(
     let reflex = env.layout().get("reflex").ok_or("no reflex slice")?.range.start;
     for k in 0..episodes {
         env.reset(eval_episode_seed(seed, k))?;
-        let pit = match &env.terrain().obstacle {
-            Some(Obstacle::Pit(p)) => Some(p.clone()),
-            _ => None,
-        };
+        let pit = env.terrain().pit().cloned();
         let (_, phase0) = env.gait_clock().ok_or("no episode")?;
         let heightmap = env.terrain().heightmap.clone();
         for s in 0..env.max_steps() {
