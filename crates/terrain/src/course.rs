@@ -187,34 +187,6 @@ impl CourseParams {
     }
 }
 
-impl Obstacle {
-    /// The disc the obstacle occupies (pit with its approach ring, hill base).
-    pub(crate) fn footprint(&self) -> Footprint {
-        match self {
-            Obstacle::Pit(p) => p.footprint(),
-            Obstacle::Hill(h) => h.footprint(),
-        }
-    }
-
-    /// The obstacle's own height at `(x, y)` [m] (0 outside its footprint).
-    pub fn profile(&self, x: f64, y: f64) -> f64 {
-        match self {
-            Obstacle::Pit(p) => p.profile(x, y),
-            Obstacle::Hill(h) => h.profile(x, y),
-        }
-    }
-
-    /// Radius of the footprint [m]: the pit's rim plus approach ring, or the hill's base.
-    pub fn footprint_radius_m(&self) -> f64 {
-        self.footprint().radius
-    }
-
-    /// World (x, y) of the centre [m].
-    pub fn centre_m(&self) -> [f64; 2] {
-        self.footprint().centre
-    }
-}
-
 /// Draws the obstacles of a course, in order along +x (see the module doc for the order of the draws).
 pub fn draw_course(params: &CourseParams, rng: &mut impl Rng) -> Vec<Obstacle> {
     let c = &params.course;

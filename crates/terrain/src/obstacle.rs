@@ -80,6 +80,11 @@ impl Footprint {
     fn distance(&self, x: f64, y: f64) -> f64 {
         (x - self.centre[0]).hypot(y - self.centre[1])
     }
+
+    /// Whether `(x, y)` lies strictly inside the disc.
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        self.distance(x, y) < self.radius
+    }
 }
 
 /// The base noise faded out inside `radius + blend` of every footprint, plus `profile`.

@@ -7,8 +7,9 @@ use crate::error::{Result, TerrainError};
 use crate::heightmap::Heightmap;
 use crate::spec::{Obstacle, Terrain};
 
-/// Longest side of the preview [pixels]; larger maps are subsampled.
-pub const PREVIEW_MAX_SIDE: usize = 400;
+/// Longest side of the preview [pixels]; larger maps are subsampled. 512 keeps every default map at full
+/// resolution (the course's 401 columns included).
+pub const PREVIEW_MAX_SIDE: usize = 512;
 /// Vertical exaggeration used for the shading.
 const EXAGGERATION: f64 = 3.0;
 

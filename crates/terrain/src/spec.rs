@@ -7,6 +7,7 @@ use crate::error::{Result, TerrainError};
 use crate::grid::GridParams;
 use crate::heightmap::Heightmap;
 use crate::hill::{generate_hill, Hill, HillParams};
+use crate::obstacle::Footprint;
 use crate::perlin::{generate_perlin, PerlinParams};
 use crate::pit::{generate_pit, Pit, PitParams};
 
@@ -91,6 +92,34 @@ pub enum Obstacle {
     Hill(Hill),
     /// A pit.
     Pit(Pit),
+}
+
+impl Obstacle {
+    /// The disc the obstacle occupies (pit with its approach ring, hill base).
+    pub(crate) fn footprint(&self) -> Footprint {
+        match self {
+            Obstacle::Pit(p) => p.footprint(),
+            Obstacle::Hill(h) => h.footprint(),
+        }
+    }
+
+    /// The obstacle's own height at `(x, y)` [m] (0 outside its footprint).
+    pub fn profile(&self, x: f64, y: f64) -> f64 {
+        match self {
+            Obstacle::Pit(p) => p.profile(x, y),
+            Obstacle::Hill(h) => h.profile(x, y),
+        }
+    }
+
+    /// Radius of the footprint [m]: the pit's rim plus approach ring, or the hill's base.
+    pub fn footprint_radius_m(&self) -> f64 {
+        self.footprint().radius
+    }
+
+    /// World (x, y) of the centre [m].
+    pub fn centre_m(&self) -> [f64; 2] {
+        self.footprint().centre
+    }
 }
 
 /// A generated terrain: the height map plus the ground truth an evaluator needs.
@@ -215,9 +244,6 @@ impl Terrain {
     /// Whether `(x, y)` is on any obstacle's footprint (hill base, or the pit with its approach ring: the
     /// designed slopes, not the base ground).
     pub fn in_obstacle(&self, x: f64, y: f64) -> bool {
-        self.obstacles.iter().any(|o| match o {
-            Obstacle::Hill(h) => h.contains(x, y),
-            Obstacle::Pit(p) => p.distance(x, y) < p.outer_radius_m(),
-        })
+        self.obstacles.iter().any(|o| o.footprint().contains(x, y))
     }
 }
