@@ -191,6 +191,20 @@ impl TerrainSpec {
         Ok(Terrain { kind: self.kind(), seed, heightmap, obstacles })
     }
 
+    /// The same parameters on another map: for tasks that share one compiled height field (one model holds
+    /// one map size), e.g. a curriculum that mixes the course's 8 m map with the 6 m maps of the other kinds.
+    pub fn with_grid(&self, grid: &GridParams) -> TerrainSpec {
+        let mut spec = self.clone();
+        match &mut spec {
+            TerrainSpec::Flat(p) => p.grid = grid.clone(),
+            TerrainSpec::Perlin(p) => p.grid = grid.clone(),
+            TerrainSpec::Hill(p) => p.grid = grid.clone(),
+            TerrainSpec::Pit(p) => p.grid = grid.clone(),
+            TerrainSpec::Course(p) => p.grid = grid.clone(),
+        }
+        spec
+    }
+
     /// The map extent and resolution.
     pub fn grid(&self) -> &GridParams {
         match self {

@@ -171,3 +171,14 @@ fn bad_course_parameters_are_rejected_by_name() {
     spec.validate().expect("valid");
     assert!(spec.generate(1).expect("generates").obstacles.len() == 3);
 }
+
+#[test]
+fn every_kind_can_share_the_course_map() {
+    let grid = TerrainSpec::default_for(TerrainKind::Course).grid().clone();
+    for kind in TerrainKind::ALL {
+        let spec = TerrainSpec::default_for(kind).with_grid(&grid);
+        assert_eq!(spec.kind(), kind);
+        let t = spec.generate(4).expect("generates on the course map");
+        assert_eq!((t.heightmap.rows(), t.heightmap.cols()), grid.dims(), "{kind}");
+    }
+}
