@@ -20,14 +20,17 @@ pub struct Curriculum {
     /// An impassable hill on perlin ground. Default 0.
     #[serde(rename = "avoid-slope")]
     pub avoid_slope: f64,
+    /// A course of 2–3 pits and hills (the mixed task). Default 0.
+    pub mixed: f64,
 }
 
 impl Curriculum {
-    fn weights(&self) -> [(TaskKind, f64); 3] {
+    fn weights(&self) -> [(TaskKind, f64); 4] {
         [
             (TaskKind::Walk, self.walk),
             (TaskKind::AvoidPit, self.avoid_pit),
             (TaskKind::AvoidSlope, self.avoid_slope),
+            (TaskKind::Mixed, self.mixed),
         ]
     }
 
@@ -43,7 +46,8 @@ impl Curriculum {
                 let field = match task {
                     TaskKind::Walk => "curriculum.walk",
                     TaskKind::AvoidPit => "curriculum.avoid-pit",
-                    _ => "curriculum.avoid-slope",
+                    TaskKind::AvoidSlope => "curriculum.avoid-slope",
+                    TaskKind::Mixed => "curriculum.mixed",
                 };
                 return Err(crate::EnvError::Config { field, value: w, lo: 0.0, hi: f64::INFINITY });
             }
@@ -73,7 +77,7 @@ mod tests {
 
     #[test]
     fn draws_follow_the_weights() {
-        let c = Curriculum { walk: 1.0, avoid_pit: 2.0, avoid_slope: 0.0 };
+        let c = Curriculum { walk: 1.0, avoid_pit: 2.0, ..Default::default() };
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         let mut n = [0usize; 3];
         for _ in 0..3000 {

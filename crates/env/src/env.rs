@@ -69,6 +69,12 @@ impl HexapodEnv {
         cfg.validate()?;
         let spec = RobotSpec::jethexa();
         let terrain_spec = cfg.terrain.clone().unwrap_or_else(|| cfg.task.default_terrain());
+        // One compiled height field takes every episode's terrain: with courses in the
+        // curriculum it must be the course's longer map.
+        let terrain_spec = match cfg.curriculum.mixed > 0.0 && cfg.task != TaskKind::Mixed {
+            true => terrain_spec.with_grid(TaskKind::Mixed.default_terrain().grid()),
+            false => terrain_spec,
+        };
         let terrain = terrain_spec.generate(0)?;
         let (lo, elev, base) = HFIELD_RANGE;
         let hf = terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
@@ -82,7 +88,7 @@ impl HexapodEnv {
             amap: ActionMap::new(&spec, neutral, &cfg.action),
             prior,
             act_dim,
-            max_steps: (cfg.episode_seconds * cfg.control_hz).round() as usize,
+            max_steps: (cfg.episode_seconds() * cfg.control_hz).round() as usize,
             spec,
             cfg,
             sim,
@@ -148,9 +154,10 @@ impl HexapodEnv {
         // Drawn only with a curriculum, for the same reason.
         let drawn = self.cfg.curriculum.active().then(|| self.cfg.curriculum.draw(&mut rng));
         let task = if bare { TaskKind::Walk } else { drawn.unwrap_or(self.cfg.task) };
+        let grid = self.terrain_spec.grid();
         self.terrain = match drawn {
-            _ if bare => TaskKind::Walk.default_terrain().generate(terrain_seed)?,
-            Some(t) if t != self.cfg.task => t.default_terrain().generate(terrain_seed)?,
+            _ if bare => TaskKind::bare_terrain(&self.terrain_spec).generate(terrain_seed)?,
+            Some(t) if t != self.cfg.task => t.default_terrain().with_grid(grid).generate(terrain_seed)?,
             _ => self.terrain_spec.generate(terrain_seed)?,
         };
         let (lo, elev, base) = HFIELD_RANGE;
