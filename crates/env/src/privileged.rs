@@ -56,14 +56,18 @@ pub fn write_privileged(terrain: &Terrain, s: &BodyState, out: &mut [f64]) {
 
 /// Kind, edge distance and bearing (sin, cos) of the nearest obstacle; zeros without one.
 fn obstacle_features(terrain: &Terrain, s: &BodyState) -> [f64; OBSTACLE] {
+    // A pit's edge is its rim (the approach ring is walkable), a hill's its base.
+    let shape = |o: &Obstacle| match o {
+        Obstacle::Pit(p) => (-1.0, p.centre_m, p.rim_radius_m),
+        Obstacle::Hill(h) => (1.0, h.centre_m, h.base_radius_m),
+    };
     let edge = |o: &Obstacle| {
-        let c = o.centre_m();
-        (c[0] - s.pos[0]).hypot(c[1] - s.pos[1]) - o.footprint_radius_m()
+        let (_, c, r) = shape(o);
+        (c[0] - s.pos[0]).hypot(c[1] - s.pos[1]) - r
     };
     let nearest = terrain.obstacles.iter().min_by(|a, b| edge(a).total_cmp(&edge(b)));
     let Some(o) = nearest else { return [0.0; OBSTACLE] };
-    let kind = if matches!(o, Obstacle::Pit(_)) { -1.0 } else { 1.0 };
-    let (centre, radius) = (o.centre_m(), o.footprint_radius_m());
+    let (kind, centre, radius) = shape(o);
     let (dx, dy) = (centre[0] - s.pos[0], centre[1] - s.pos[1]);
     let bearing = dy.atan2(dx) - s.yaw;
     [kind, (dx.hypot(dy) - radius).clamp(-1.0, 3.0), bearing.sin(), bearing.cos()]
