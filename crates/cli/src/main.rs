@@ -5,6 +5,7 @@ mod cmd_demo;
 mod cmd_eval;
 mod cmd_gait;
 mod cmd_model;
+mod cmd_policy;
 mod cmd_report;
 mod cmd_terrain;
 mod cmd_train;
@@ -122,6 +123,11 @@ enum Command {
         #[arg(long, default_value = "report")]
         out: PathBuf,
     },
+    /// Policy files: add or check the checksum of their tensors.
+    Policy {
+        #[command(subcommand)]
+        action: cmd_policy::PolicyCmd,
+    },
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
         /// Ground to walk on (flat).
@@ -237,6 +243,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Demo { out, policies, episodes, seed } => {
             cmd_demo::run(cmd_demo::DemoArgs { out, policies, episodes, seed })
         }
+        Command::Policy { action } => cmd_policy::run(action),
         Command::Gait { terrain, seconds, preset, sets, .. } => {
             if terrain != "flat" {
                 bail!("--terrain `{terrain}`: only `flat` is available for the open-loop gait command");

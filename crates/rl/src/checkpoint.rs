@@ -2,8 +2,11 @@
 //!
 //! Writing is atomic: the bytes go to `<path>.tmp`, are fsynced, then renamed over `path`.
 //! Loading validates every expected tensor's name, dtype and shape, and reports a truncated
-//! file with the first tensor whose data is cut off.
+//! file with the first tensor whose data is cut off. Every file written carries a checksum of
+//! its tensors and metadata ([`crate::checksum`]); a file that carries one is verified on
+//! load, and [`TensorReader::is_sealed`] tells whether it did.
 
+use crate::checksum::{self, TensorBytes, CHECKSUM_KEY};
 use hexapod_nn::{Adam, Network};
 use rand_chacha::ChaCha8Rng;
 use safetensors::tensor::{Dtype, TensorView};
@@ -52,6 +55,43 @@ pub enum CheckpointError {
     /// Metadata missing or malformed.
     #[error("checkpoint metadata: {0}")]
     Metadata(String),
+    /// The tensors or metadata changed since the file was written.
+    #[error("checksum mismatch: the file records {stored}, its tensors and metadata hash to {computed}; the file was changed or damaged after it was written")]
+    Checksum {
+        /// Digest stored in the file.
+        stored: String,
+        /// Digest of the contents.
+        computed: String,
+    },
+    /// A policy file without a checksum (written before checksums existed).
+    #[error("no checksum (metadata entry `{CHECKSUM_KEY}`): refusing an unverifiable policy; if the file is known to be intact, add one with `hexapod policy seal FILE`")]
+    Unsealed,
+    /// Any of the above, with the file it concerns.
+    #[error("{path}: {source}")]
+    File {
+        /// File.
+        path: PathBuf,
+        /// Cause.
+        source: Box<CheckpointError>,
+    },
+}
+
+impl CheckpointError {
+    /// Attaches the file name (unless the error already names it).
+    pub fn in_file(self, path: &Path) -> Self {
+        match self {
+            Self::Io { .. } | Self::File { .. } => self,
+            e => Self::File { path: path.to_path_buf(), source: Box::new(e) },
+        }
+    }
+
+    /// The error without the file it concerns.
+    pub fn cause(&self) -> &Self {
+        match self {
+            Self::File { source, .. } => source.cause(),
+            e => e,
+        }
+    }
 }
 
 /// Collects tensors to write.
@@ -63,6 +103,11 @@ pub struct TensorWriter {
 }
 
 impl TensorWriter {
+    /// Adds a tensor given as raw little-endian bytes (used to re-write a file unchanged).
+    pub fn raw(&mut self, name: &str, dtype: Dtype, shape: Vec<usize>, data: &[u8]) {
+        self.items.push((name.to_string(), dtype, shape, data.to_vec()));
+    }
+
     /// Adds an f32 tensor.
     pub fn f32(&mut self, name: &str, shape: Vec<usize>, data: &[f32]) {
         let bytes = data.iter().flat_map(|v| v.to_le_bytes()).collect();
@@ -98,15 +143,27 @@ impl TensorWriter {
         self.u64(&format!("{prefix}.pos"), &[rng.get_stream(), pos as u64, (pos >> 64) as u64]);
     }
 
-    /// Serialises and writes atomically (temp file, fsync, rename).
+    /// Hex checksum of the tensors and metadata collected so far.
+    pub fn digest(&self) -> String {
+        let tensors = self
+            .items
+            .iter()
+            .map(|(name, dtype, shape, data)| TensorBytes { name, dtype: *dtype, shape, data })
+            .collect();
+        checksum::digest(tensors, &self.metadata)
+    }
+
+    /// Serialises (with the checksum) and writes atomically (temp file, fsync, rename).
     pub fn write_atomic(&self, path: &Path) -> Result<(), CheckpointError> {
+        let mut metadata = self.metadata.clone();
+        metadata.insert(CHECKSUM_KEY.into(), self.digest());
         let views = self
             .items
             .iter()
             .map(|(n, d, s, b)| TensorView::new(*d, s.clone(), b).map(|v| (n.clone(), v)))
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
-        let meta = (!self.metadata.is_empty()).then(|| self.metadata.clone());
+        let meta = Some(metadata);
         let bytes =
             safetensors::serialize(views, &meta).map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
         let mut tmp = path.as_os_str().to_owned();
@@ -123,11 +180,21 @@ impl TensorWriter {
 pub struct TensorReader<'a> {
     st: SafeTensors<'a>,
     metadata: HashMap<String, String>,
+    sealed: bool,
 }
 
 /// Reads a whole file.
 pub fn read_file(path: &Path) -> Result<Vec<u8>, CheckpointError> {
     std::fs::read(path).map_err(|source| CheckpointError::Io { path: path.to_path_buf(), source })
+}
+
+fn contents_digest(st: &SafeTensors<'_>, metadata: &HashMap<String, String>) -> String {
+    let views = st.tensors();
+    let tensors = views
+        .iter()
+        .map(|(name, v)| TensorBytes { name, dtype: v.dtype(), shape: v.shape(), data: v.data() })
+        .collect();
+    checksum::digest(tensors, metadata)
 }
 
 /// Finds the first tensor whose data lies beyond the buffer (for a truncated file).
@@ -157,7 +224,51 @@ impl<'a> TensorReader<'a> {
         })?;
         let (_, meta) =
             SafeTensors::read_metadata(bytes).map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
-        Ok(Self { st, metadata: meta.metadata().clone().unwrap_or_default() })
+        let metadata = meta.metadata().clone().unwrap_or_default();
+        let sealed = match metadata.get(CHECKSUM_KEY) {
+            Some(stored) => {
+                let computed = contents_digest(&st, &metadata);
+                if *stored != computed {
+                    return Err(CheckpointError::Checksum { stored: stored.clone(), computed });
+                }
+                true
+            }
+            None => false,
+        };
+        Ok(Self { st, metadata, sealed })
+    }
+
+    /// Whether the file carried a checksum (it then matched: [`Self::new`] refuses a mismatch).
+    pub fn is_sealed(&self) -> bool {
+        self.sealed
+    }
+
+    /// Checksum of the file's tensors and metadata as they are now.
+    pub fn digest(&self) -> String {
+        contents_digest(&self.st, &self.metadata)
+    }
+
+    /// Every tensor as (name, dtype and shape, raw bytes), sorted by name.
+    pub fn tensor_bytes(&self) -> Vec<(String, String, &'a [u8])> {
+        let mut v: Vec<_> = self
+            .st
+            .tensors()
+            .into_iter()
+            .map(|(n, t)| (n, format!("{:?} {:?}", t.dtype(), t.shape()), t.data()))
+            .collect();
+        v.sort_by(|a, b| a.0.cmp(&b.0));
+        v
+    }
+
+    /// Every tensor as a writer that re-writes the file with its bytes unchanged.
+    pub fn to_writer(&self) -> TensorWriter {
+        let mut w = TensorWriter::default();
+        for (name, v) in self.st.tensors() {
+            w.raw(&name, v.dtype(), v.shape().to_vec(), v.data());
+        }
+        w.metadata = self.metadata.clone();
+        w.metadata.remove(CHECKSUM_KEY);
+        w
     }
 
     /// String metadata.
@@ -253,9 +364,9 @@ pub fn load(
     parts: &mut [&mut dyn Checkpoint],
 ) -> Result<HashMap<String, String>, CheckpointError> {
     let bytes = read_file(path)?;
-    let r = TensorReader::new(&bytes)?;
+    let r = TensorReader::new(&bytes).map_err(|e| e.in_file(path))?;
     for p in parts.iter_mut() {
-        p.load(&r)?;
+        p.load(&r).map_err(|e| e.in_file(path))?;
     }
     Ok(r.metadata().clone())
 }

@@ -123,10 +123,18 @@ pub struct ExportedPolicy {
 }
 
 impl ExportedPolicy {
-    /// Loads and validates a policy file.
+    /// Loads and validates a policy file; refuses one without a checksum or whose checksum
+    /// does not match, naming the file.
     pub fn load(path: &Path) -> Result<Self, CheckpointError> {
-        let bytes = read_file(path)?;
-        let r = TensorReader::new(&bytes)?;
+        Self::from_bytes(&read_file(path)?).map_err(|e| e.in_file(path))
+    }
+
+    /// Validates and builds a policy from a file's bytes (see [`Self::load`]).
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, CheckpointError> {
+        let r = TensorReader::new(bytes)?;
+        if !r.is_sealed() {
+            return Err(CheckpointError::Unsealed);
+        }
         let json = r
             .metadata()
             .get("policy")

@@ -45,6 +45,7 @@
 
 pub mod bench;
 pub mod checkpoint;
+pub mod checksum;
 pub mod critic;
 pub mod env;
 pub mod export;
@@ -56,6 +57,7 @@ pub mod pendulum;
 pub mod ppo;
 pub mod replay;
 pub mod sac;
+pub mod seal;
 pub mod td3;
 
 pub use bench::{bench_learner, LearnerBench};

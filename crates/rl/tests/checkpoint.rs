@@ -192,7 +192,8 @@ fn truncated_file_is_rejected_naming_the_tensor() {
     std::fs::write(&path, &bytes[..bytes.len() - 100]).expect("write");
     let mut other = Sac::new(sac_config(), O, A, 1).expect("sac");
     let err = load(&path, &mut [&mut other]).expect_err("truncated");
-    match &err {
+    assert!(err.to_string().contains(&path.display().to_string()), "{err}");
+    match err.cause() {
         CheckpointError::Truncated { name, .. } => assert!(!name.is_empty()),
         e => panic!("unexpected error {e}"),
     }
@@ -208,7 +209,10 @@ fn shape_mismatch_is_rejected_naming_the_tensor() {
     let wider = SacConfig { critic_hidden: vec![17, 32], ..sac_config() };
     let mut other = Sac::new(wider, O, A, 1).expect("sac");
     let err = load(&path, &mut [&mut other]).expect_err("mismatch");
-    assert!(matches!(&err, CheckpointError::Mismatch { name, .. } if name == "qf1.l0.weight"), "{err}");
+    assert!(
+        matches!(err.cause(), CheckpointError::Mismatch { name, .. } if name == "qf1.l0.weight"),
+        "{err}"
+    );
     assert!(err.to_string().contains("qf1.l0.weight"), "{err}");
     std::fs::remove_file(&path).ok();
 }
