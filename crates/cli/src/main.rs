@@ -1,5 +1,6 @@
 //! The `hexapod` command line: raw arguments → validated settings → one library call.
 
+mod cmd_bench_fuzz;
 mod cmd_bench_timestep;
 mod cmd_demo;
 mod cmd_eval;
@@ -172,6 +173,18 @@ enum BenchCmd {
         #[arg(long)]
         json: bool,
     },
+    /// Mutation run of every loader (policy, checkpoint, height map + sidecar, eval folder, config).
+    Fuzz {
+        /// Mutants per loader.
+        #[arg(long, default_value_t = 10_000)]
+        per_loader: usize,
+        /// Seed of the mutations.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
     /// Physics timestep and integrator sweep with the fast tripod gait.
     Timestep {
         /// Print JSON (the only output format).
@@ -220,6 +233,9 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Bench { what: BenchCmd::Learner { threads, seconds, .. } } => {
             print_json(&hexapod_rl::bench_learner(threads, seconds)?)
+        }
+        Command::Bench { what: BenchCmd::Fuzz { per_loader, seed, .. } } => {
+            cmd_bench_fuzz::run(per_loader, seed).map(|_| ())
         }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {
