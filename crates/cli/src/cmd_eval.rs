@@ -49,7 +49,7 @@ pub fn policy_file(p: &Path) -> Result<PathBuf> {
     bail!("no policy in `{}` (expected policy.safetensors or policy_best.safetensors)", p.display())
 }
 
-fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
+pub(crate) fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
     let env = policy
         .meta
         .extra

@@ -4,6 +4,7 @@ mod cmd_bench_fuzz;
 mod cmd_bench_timestep;
 mod cmd_demo;
 mod cmd_eval;
+mod cmd_export;
 mod cmd_gait;
 mod cmd_model;
 mod cmd_policy;
@@ -123,6 +124,28 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "report")]
         out: PathBuf,
+    },
+    /// Export a policy's actor for a robot: --format onnx (input `obs`, output `action`).
+    Export {
+        /// Policy folder (policies/<task>/) or policy file.
+        #[arg(long)]
+        policy: PathBuf,
+        /// Output format (onnx).
+        #[arg(long, default_value = "onnx")]
+        format: String,
+        /// Output file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write reference observations and actions (random ones and one evaluation
+        /// episode) into this folder, for checking an ONNX runtime against them.
+        #[arg(long)]
+        reference: Option<PathBuf>,
+        /// Random observations in the reference.
+        #[arg(long, default_value_t = 1000)]
+        random: usize,
+        /// Seed of the random observations and of the episode's terrain.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
     },
     /// Policy files: add or check the checksum of their tensors.
     Policy {
@@ -260,6 +283,16 @@ fn run(cli: Cli) -> Result<()> {
             cmd_demo::run(cmd_demo::DemoArgs { out, policies, episodes, seed })
         }
         Command::Policy { action } => cmd_policy::run(action),
+        Command::Export { policy, format, out, reference, random, seed } => {
+            print_json(&cmd_export::run(cmd_export::ExportArgs {
+                policy,
+                format,
+                out,
+                reference,
+                random,
+                seed,
+            })?)
+        }
         Command::Gait { terrain, seconds, preset, sets, .. } => {
             if terrain != "flat" {
                 bail!("--terrain `{terrain}`: only `flat` is available for the open-loop gait command");

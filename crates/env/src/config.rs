@@ -5,6 +5,7 @@ use hexapod_terrain::TerrainSpec;
 use serde::{Deserialize, Serialize};
 
 use crate::gait_prior::GaitPriorConfig;
+use crate::randomize::RandomizeConfig;
 use crate::reward::RewardWeights;
 use crate::task::TaskKind;
 
@@ -147,6 +148,10 @@ pub struct EnvConfig {
     pub termination: TerminationConfig,
     /// Optional tripod-gait prior for the action (ours, off by default; `gait_prior.rs`).
     pub gait_prior: GaitPriorConfig,
+    /// Domain randomisation (`randomize.rs`), all off by default; left out of the written
+    /// config while off, so configs and policies from before it read and write unchanged.
+    #[serde(skip_serializing_if = "RandomizeConfig::is_off")]
+    pub randomize: RandomizeConfig,
 }
 
 impl Default for EnvConfig {
@@ -167,6 +172,7 @@ impl Default for EnvConfig {
             action: ActionConfig::default(),
             termination: TerminationConfig::default(),
             gait_prior: GaitPriorConfig::default(),
+            randomize: RandomizeConfig::default(),
         }
     }
 }
@@ -199,6 +205,6 @@ impl EnvConfig {
                 return Err(crate::EnvError::Config { field, value: v, lo, hi });
             }
         }
-        Ok(())
+        self.randomize.validate().map_err(crate::EnvError::Randomize)
     }
 }

@@ -14,6 +14,7 @@ use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
 use crate::gait_prior::GaitPrior;
 use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
+use crate::randomize::Randomizer;
 use crate::reflex::{Reflex, REFLEX_OBS};
 use crate::reward::{compute, RewardInputs, RewardTerms};
 use crate::step::{Step, StepInfo, StepResult};
@@ -52,6 +53,7 @@ pub struct HexapodEnv {
     substeps: usize,
     max_steps: usize,
     episode: Option<Episode>,
+    rand: Randomizer,
 }
 
 impl HexapodEnv {
@@ -67,6 +69,7 @@ impl HexapodEnv {
         let neutral = neutral_pose(&spec).map_err(hexapod_sim::SimError::from)?;
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
         let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
+        let rand = Randomizer::new(&cfg.randomize, &sim);
         Ok(Self {
             layout: ObsLayout::new(&cfg.obs, prior.is_some(), cfg.gait_prior.reflex),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
@@ -80,6 +83,7 @@ impl HexapodEnv {
             terrain,
             substeps,
             episode: None,
+            rand,
         })
     }
 
@@ -138,6 +142,7 @@ impl HexapodEnv {
         let (lo, elev, base) = HFIELD_RANGE;
         let hf = self.terrain.heightmap.to_mujoco_hfield_in_range(lo, elev, base)?;
         self.sim.set_hfield(&hf.data)?;
+        self.rand.reset(&mut self.sim, seed);
         let yaw = if self.cfg.spawn_yaw > 0.0 {
             rng.gen_range(-self.cfg.spawn_yaw..self.cfg.spawn_yaw)
         } else {
@@ -155,6 +160,7 @@ impl HexapodEnv {
         for _ in 0..self.cfg.settle_steps {
             self.sim.step_control(&pose, &pose, self.substeps);
         }
+        self.rand.prime(&pose);
         let yaw0 = rpy(self.sim.torso_quat())[2];
         let height = self.height_above_ground();
         // `GaitPrior::new` refused a reflex without the prior.
@@ -197,7 +203,7 @@ impl HexapodEnv {
         let targets = self.amap.targets_about(&centre, action)?;
         let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
         let prev_targets = ep.prev_targets;
-        self.sim.step_control(&prev_targets, &targets, self.substeps);
+        self.rand.step_control(&mut self.sim, &prev_targets, &targets, self.substeps);
         let (info, reward) = self.measure(action);
         let terminated = self.ends_episode(info.fell, info.in_pit, info.diverged);
         let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
@@ -364,6 +370,7 @@ impl HexapodEnv {
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
+        self.rand.corrupt(&mut p, dt);
         // The reflex reads the orientation as observed (noise included): it is blind too.
         let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS], 0);
         if let Some(ph) = phase {

@@ -13,6 +13,7 @@ mod env;
 pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
+pub mod randomize;
 pub mod reflex;
 pub mod reward;
 pub mod steering;
@@ -74,6 +75,9 @@ pub enum EnvError {
     /// A bad gait prior (parameter out of range, unreachable target).
     #[error("{0}")]
     Gait(String),
+    /// A bad `[env.randomize]` range (the message names the key).
+    #[error("{0}")]
+    Randomize(String),
     /// A vector-env worker thread died.
     #[error("{0}")]
     Worker(String),

@@ -7,6 +7,7 @@ pub mod attitude;
 pub mod gait;
 pub mod kinematics;
 pub mod mjcf;
+pub mod params;
 pub mod robot;
 pub mod rollout;
 pub mod scene;

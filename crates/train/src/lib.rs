@@ -9,6 +9,7 @@ pub mod driver;
 pub mod evaluate;
 pub mod learner;
 pub mod runlog;
+pub mod sim_robot;
 
 pub use config::{Algo, TrainConfig};
 pub use driver::{train, RunSummary};

@@ -1,0 +1,23 @@
+//! `hexapod-runtime`: a shipped policy driving a robot through the [`Robot`] trait, one control
+//! step at a time (50 Hz on the JetHexa).
+//!
+//! Per step: read the sensors as the policy's observation and the centre the action is mapped
+//! around (the neutral pose, or the gait's targets with the gait prior); run the actor
+//! (deterministic action); map it to servo targets with eq. 13,
+//! `target_j = clip(centre_j + clip(a_j, −1, 1)·scale_kind(j), range_j)`; send them. Nothing is
+//! allocated (with the robot's [`FlatActor`]) and nothing is read from or written to disk inside
+//! [`Controller::step`], and every
+//! failure is a value ([`StepError`]), never a panic. The crate depends on `hexapod-rl` (and
+//! through it `hexapod-nn`), not on MuJoCo: the simulator implements [`Robot`] in
+//! `hexapod-train`, which is how a simulated episode tests this loop.
+
+pub mod actor;
+pub mod bench;
+pub mod controller;
+pub mod robot;
+pub mod servo;
+
+pub use actor::{Actor, FlatActor};
+pub use controller::{load_policy, Controller, RuntimeError, StepError};
+pub use robot::{Robot, JOINTS};
+pub use servo::ServoMap;

@@ -1,0 +1,84 @@
+//! The simulator as a [`Robot`]: the runtime's control loop driving a [`HexapodEnv`], so that a
+//! simulated episode tests the loop the hardware runs.
+//!
+//! `sense` hands over the environment's observation and its action centre; `actuate` checks
+//! that the runtime's servo targets are exactly the environment's own mapping of the same
+//! action, then steps the environment with that action.
+
+use crate::evaluate::trace_row;
+use hexapod_env::{EnvError, HexapodEnv};
+use hexapod_eval::TraceRow;
+use hexapod_runtime::{Robot, JOINTS};
+use hexapod_sim::robot::RobotSpec;
+
+/// A simulator failure seen by the runtime.
+#[derive(Debug, thiserror::Error)]
+pub enum SimRobotError {
+    /// The environment refused the step.
+    #[error(transparent)]
+    Env(#[from] EnvError),
+    /// The runtime's target differs from the environment's mapping of the same action.
+    #[error("joint {joint}: runtime target {runtime} rad, environment target {env} rad")]
+    TargetMismatch {
+        /// Joint index.
+        joint: usize,
+        /// Runtime's target.
+        runtime: f64,
+        /// Environment's target.
+        env: f64,
+    },
+    /// The episode already ended.
+    #[error("the episode ended; reset first")]
+    Ended,
+}
+
+/// A reset environment driven through the [`Robot`] trait; records the trace of its steps.
+pub struct SimRobot<'a> {
+    env: &'a mut HexapodEnv,
+    obs: Vec<f32>,
+    ranges: [[f64; 2]; JOINTS],
+    /// One row per step, as `hexapod eval` records them.
+    pub rows: Vec<TraceRow>,
+    /// Whether the episode ended (terminated, truncated).
+    pub done: Option<(bool, bool)>,
+}
+
+impl<'a> SimRobot<'a> {
+    /// Resets `env` with `seed`.
+    pub fn new(env: &'a mut HexapodEnv, seed: u64) -> Result<Self, EnvError> {
+        let obs = env.reset(seed)?;
+        let spec = RobotSpec::jethexa();
+        let ranges = std::array::from_fn(|j| [spec.ranges[j % 3].lo, spec.ranges[j % 3].hi]);
+        Ok(Self { env, obs, ranges, rows: Vec::new(), done: None })
+    }
+}
+
+impl Robot for SimRobot<'_> {
+    type Error = SimRobotError;
+
+    fn joint_ranges(&self) -> [[f64; 2]; JOINTS] {
+        self.ranges
+    }
+
+    fn sense(&mut self, obs: &mut [f32], centre: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
+        obs.copy_from_slice(&self.obs);
+        *centre = self.env.action_centre()?;
+        Ok(())
+    }
+
+    fn actuate(&mut self, targets: &[f64; JOINTS], action: &[f32]) -> Result<(), Self::Error> {
+        if self.done.is_some() {
+            return Err(SimRobotError::Ended);
+        }
+        let want = self.env.action_map().targets_about(&self.env.action_centre()?, action)?;
+        if let Some(joint) = (0..JOINTS).find(|&j| want[j].to_bits() != targets[j].to_bits()) {
+            return Err(SimRobotError::TargetMismatch { joint, runtime: targets[joint], env: want[joint] });
+        }
+        let s = self.env.step_into(action, &mut self.obs)?;
+        self.rows.push(trace_row(&s.info));
+        if s.terminated || s.truncated {
+            self.done = Some((s.terminated, s.truncated));
+        }
+        Ok(())
+    }
+}
