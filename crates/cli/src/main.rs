@@ -1,6 +1,7 @@
 //! The `hexapod` command line: raw arguments → validated settings → one library call.
 
 mod cmd_bench_fuzz;
+mod cmd_bench_runtime;
 mod cmd_bench_timestep;
 mod cmd_demo;
 mod cmd_eval;
@@ -208,6 +209,18 @@ enum BenchCmd {
         #[arg(long)]
         json: bool,
     },
+    /// µs per control step of the robot runtime (policy → servo targets).
+    Runtime {
+        /// Policy folder or file.
+        #[arg(long, default_value = "policies/walk")]
+        policy: PathBuf,
+        /// Control steps per actor.
+        #[arg(long, default_value_t = 20_000)]
+        steps: usize,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
     /// Physics timestep and integrator sweep with the fast tripod gait.
     Timestep {
         /// Print JSON (the only output format).
@@ -259,6 +272,9 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Bench { what: BenchCmd::Fuzz { per_loader, seed, .. } } => {
             cmd_bench_fuzz::run(per_loader, seed).map(|_| ())
+        }
+        Command::Bench { what: BenchCmd::Runtime { policy, steps, .. } } => {
+            print_json(&cmd_bench_runtime::run(&policy, steps)?)
         }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {

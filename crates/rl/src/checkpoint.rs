@@ -63,8 +63,9 @@ pub enum CheckpointError {
         /// Digest of the contents.
         computed: String,
     },
-    /// A policy file without a checksum (written before checksums existed).
-    #[error("no checksum (metadata entry `{CHECKSUM_KEY}`): refusing an unverifiable policy; if the file is known to be intact, add one with `hexapod policy seal FILE`")]
+    /// A policy or checkpoint without a checksum (written before checksums existed, or its
+    /// checksum entry damaged).
+    #[error("no checksum (metadata entry `{CHECKSUM_KEY}`): refusing an unverifiable file; if it is known to be intact (written before checksums existed), add one with `hexapod policy seal FILE`")]
     Unsealed,
     /// Any of the above, with the file it concerns.
     #[error("{path}: {source}")]
@@ -358,13 +359,19 @@ pub fn save(
     w.write_atomic(path)
 }
 
-/// Restores `parts` from `path`; returns the metadata.
+/// Restores `parts` from `path` (its checksum verified; a file without one is refused);
+/// returns the metadata.
 pub fn load(
     path: &Path,
     parts: &mut [&mut dyn Checkpoint],
 ) -> Result<HashMap<String, String>, CheckpointError> {
     let bytes = read_file(path)?;
     let r = TensorReader::new(&bytes).map_err(|e| e.in_file(path))?;
+    // Refused like a policy: a flipped bit in the checksum's own key would otherwise turn a
+    // damaged file into an "old" one that loads unverified (1 of 10 000 mutants did).
+    if !r.is_sealed() {
+        return Err(CheckpointError::Unsealed.in_file(path));
+    }
     for p in parts.iter_mut() {
         p.load(&r).map_err(|e| e.in_file(path))?;
     }

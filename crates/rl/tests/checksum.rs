@@ -123,3 +123,28 @@ fn every_shipped_policy_is_sealed_and_loads() {
     }
     assert!(n >= 3, "found {n} shipped policies");
 }
+
+#[test]
+fn a_checkpoint_whose_checksum_key_and_a_weight_changed_is_refused() {
+    // Regression: 1 of 10 000 mutants (`hexapod bench fuzz`) flipped a bit of the checksum's
+    // key and one of a weight, and the checkpoint loaded as an old file without a checksum.
+    use hexapod_rl::checkpoint::{load, save};
+    let cfg = SacConfig {
+        actor: ActorArch::Mlp { hidden: vec![8] },
+        critic_hidden: vec![8],
+        ..SacConfig::default()
+    };
+    let sac = Sac::new(cfg.clone(), O, A, 1).expect("sac");
+    let path = tmp("ckpt-key");
+    save(&path, &[&sac], Default::default()).expect("save");
+    let mut bytes = std::fs::read(&path).expect("read");
+    let key = bytes.windows(CHECKSUM_KEY.len()).position(|w| w == CHECKSUM_KEY.as_bytes()).expect("key");
+    bytes[key + CHECKSUM_KEY.len() - 1] ^= 0x01;
+    let n = bytes.len();
+    bytes[n - 3] ^= 0x20;
+    std::fs::write(&path, &bytes).expect("write");
+    let mut other = Sac::new(cfg, O, A, 1).expect("sac");
+    let err = load(&path, &mut [&mut other]).expect_err("unverifiable");
+    assert!(matches!(err.cause(), CheckpointError::Unsealed), "{err}");
+    std::fs::remove_file(&path).ok();
+}

@@ -2,9 +2,10 @@
 //! `hexapod eval` (the evaluator's episode loop), bit for bit.
 
 use hexapod_env::{EnvConfig, HexapodEnv};
+use hexapod_eval::{episode_metrics, EvalFile, MetricParams, Task};
 use hexapod_rl::ExportedPolicy;
 use hexapod_runtime::{load_policy, Actor, Controller, FlatActor, Robot, ServoMap};
-use hexapod_train::evaluate::{eval_episode_seed, run_episode, PolicyController};
+use hexapod_train::evaluate::{eval_episode_seed, obstacle_of, run_episode, PolicyController};
 use hexapod_train::sim_robot::SimRobot;
 use std::path::PathBuf;
 
@@ -48,6 +49,13 @@ fn the_runtime_driving_the_sim_repeats_the_eval_episode() {
     assert_eq!(robot.rows.len(), want.trace.rows.len());
     assert!(robot.rows.len() > 100, "{} steps", robot.rows.len());
     assert_eq!(robot.rows, want.trace.rows);
+
+    // With randomisation off (the default) the shipped policy still walks the episode its
+    // qualifying evaluation recorded, to the last bit.
+    let shipped = EvalFile::read(&walk().with_file_name("eval.json")).expect("eval.json");
+    let obstacle = obstacle_of(&want.terrain);
+    let m = episode_metrics(&want.trace, &obstacle, Task::Walk, &MetricParams::default()).expect("metrics");
+    assert_eq!(m, shipped.episodes[0]);
 }
 
 #[test]
