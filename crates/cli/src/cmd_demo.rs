@@ -58,6 +58,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             json: None,
             trace: None,
             out_dir: None,
+            perturb: Default::default(),
         };
         let policy_dir = d.policies.join(task);
         if cmd_eval::policy_file(&policy_dir).is_ok() {

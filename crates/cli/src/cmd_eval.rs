@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use hexapod_env::gait_prior::GaitPriorConfig;
+use hexapod_env::randomize::RandomizeConfig;
 use hexapod_env::{EnvConfig, TaskKind};
 use hexapod_rl::export::ExportedPolicy;
 use hexapod_train::evaluate::{evaluate, Controller, PolicyController, PriorController, TripodController};
@@ -33,6 +34,8 @@ pub struct EvalArgs {
     pub trace: Option<PathBuf>,
     /// Complete eval folder for `hexapod report`.
     pub out_dir: Option<PathBuf>,
+    /// Domain randomisation of the evaluation episodes (`--perturb`; off by default).
+    pub perturb: RandomizeConfig,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -78,7 +81,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let params = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("fast"))?;
             let mut ctrl = TripodController::new(params);
             evaluate(
-                &EnvConfig { task, ..EnvConfig::default() },
+                &EnvConfig { task, randomize: a.perturb.clone(), ..EnvConfig::default() },
                 &mut ctrl as &mut dyn Controller,
                 a.seed,
                 a.episodes,
@@ -93,6 +96,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {
                 task,
+                randomize: a.perturb.clone(),
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
@@ -105,7 +109,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
                 a.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
             let path = policy_file(dir)?;
             let mut policy = ExportedPolicy::load(&path)?;
-            let cfg = EnvConfig { task, ..env_config_of(&policy, &path)? };
+            let cfg = EnvConfig { task, randomize: a.perturb.clone(), ..env_config_of(&policy, &path)? };
             let name = policy.meta.algo.clone();
             let mut ctrl = PolicyController { policy: &mut policy, name };
             let mut out = evaluate(&cfg, &mut ctrl, a.seed, a.episodes)?;

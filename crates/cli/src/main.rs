@@ -10,6 +10,7 @@ mod cmd_gait;
 mod cmd_model;
 mod cmd_policy;
 mod cmd_report;
+mod cmd_robustness;
 mod cmd_terrain;
 mod cmd_train;
 mod fsutil;
@@ -116,6 +117,36 @@ enum Command {
         /// Write a complete eval folder (eval.json, traces, terrain, obstacle) for `hexapod report`.
         #[arg(long)]
         out_dir: Option<PathBuf>,
+        /// Domain randomisation: `deploy`, or KEY=VALUE of [env.randomize] (repeatable).
+        #[arg(long = "perturb", value_name = "NAME|KEY=VALUE")]
+        perturb: Vec<String>,
+    },
+    /// Success and walk metrics under each perturbation group at several magnitudes (JSON).
+    Robustness {
+        /// Policy folder or file (omit with --controller tripod).
+        #[arg(long)]
+        policy: Option<PathBuf>,
+        /// policy or tripod.
+        #[arg(long, default_value = "policy")]
+        controller: String,
+        /// walk, avoid-pit or avoid-slope.
+        #[arg(long, default_value = "walk")]
+        task: String,
+        /// Episodes per cell.
+        #[arg(long, default_value_t = 10)]
+        episodes: usize,
+        /// Seed of the evaluation terrains.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
+        /// Magnitudes (1 = the deploy ranges).
+        #[arg(long, value_delimiter = ',', default_value = "0.5,1")]
+        magnitudes: Vec<f64>,
+        /// Also write the JSON here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
     },
     /// Figures (PNG + SVG) and a results page from run and eval folders.
     Report {
@@ -283,11 +314,37 @@ fn run(cli: Cli) -> Result<()> {
         Command::Train { config, out, resume, sets } => {
             cmd_train::run(cmd_train::TrainArgs { config, out, resume, sets }).map(|_| ())
         }
-        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir } => {
-            let args =
-                cmd_eval::EvalArgs { policy, task, controller, preset, episodes, seed, json, trace, out_dir };
+        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir, perturb } => {
+            let perturb = cmd_robustness::perturbation(&perturb)?;
+            let args = cmd_eval::EvalArgs {
+                policy,
+                task,
+                controller,
+                preset,
+                episodes,
+                seed,
+                json,
+                trace,
+                out_dir,
+                perturb,
+            };
             let v = cmd_eval::run(args)?;
             print_json(&v["summary"])
+        }
+        Command::Robustness { policy, controller, task, episodes, seed, magnitudes, out, .. } => {
+            let base = cmd_eval::EvalArgs {
+                policy,
+                task,
+                controller,
+                preset: None,
+                episodes,
+                seed,
+                json: None,
+                trace: None,
+                out_dir: None,
+                perturb: Default::default(),
+            };
+            print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }
         Command::Report { inputs, out } => {
             for f in cmd_report::run(&inputs, &out)? {
