@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use hexapod_env::gait_prior::GaitPriorConfig;
+use hexapod_env::randomize::RandomizeConfig;
 use hexapod_env::{EnvConfig, TaskKind};
 use hexapod_rl::export::ExportedPolicy;
 use hexapod_train::evaluate::{evaluate, Controller, PolicyController, PriorController, TripodController};
@@ -33,6 +34,8 @@ pub struct EvalArgs {
     pub trace: Option<PathBuf>,
     /// Complete eval folder for `hexapod report`.
     pub out_dir: Option<PathBuf>,
+    /// Domain randomisation of the evaluation episodes (`--perturb`; off by default).
+    pub perturb: RandomizeConfig,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -49,7 +52,7 @@ pub fn policy_file(p: &Path) -> Result<PathBuf> {
     bail!("no policy in `{}` (expected policy.safetensors or policy_best.safetensors)", p.display())
 }
 
-fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
+pub(crate) fn env_config_of(policy: &ExportedPolicy, path: &Path) -> Result<EnvConfig> {
     let env = policy
         .meta
         .extra
@@ -89,7 +92,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let params = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("fast"))?;
             let mut ctrl = TripodController::new(params);
             evaluate(
-                &EnvConfig { task, ..EnvConfig::default() },
+                &EnvConfig { task, randomize: a.perturb.clone(), ..EnvConfig::default() },
                 &mut ctrl as &mut dyn Controller,
                 a.seed,
                 a.episodes,
@@ -104,6 +107,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {
                 task,
+                randomize: a.perturb.clone(),
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
@@ -119,9 +123,15 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
             let trained = env_config_of(&policy, &path)?;
             // On another task than its own, the policy meets that task's map and episode length.
             let cfg = if trained.task == task {
-                trained
+                EnvConfig { randomize: a.perturb.clone(), ..trained }
             } else {
-                EnvConfig { task, terrain: None, episode_seconds: None, ..trained }
+                EnvConfig {
+                    task,
+                    terrain: None,
+                    episode_seconds: None,
+                    randomize: a.perturb.clone(),
+                    ..trained
+                }
             };
             let name = policy.meta.algo.clone();
             let mut ctrl = PolicyController { policy: &mut policy, name };

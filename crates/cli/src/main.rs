@@ -1,11 +1,16 @@
 //! The `hexapod` command line: raw arguments → validated settings → one library call.
 
+mod cmd_bench_fuzz;
+mod cmd_bench_runtime;
 mod cmd_bench_timestep;
 mod cmd_demo;
 mod cmd_eval;
+mod cmd_export;
 mod cmd_gait;
 mod cmd_model;
+mod cmd_policy;
 mod cmd_report;
+mod cmd_robustness;
 mod cmd_terrain;
 mod cmd_train;
 mod fsutil;
@@ -112,6 +117,36 @@ enum Command {
         /// Write a complete eval folder (eval.json, traces, terrain, obstacle) for `hexapod report`.
         #[arg(long)]
         out_dir: Option<PathBuf>,
+        /// Domain randomisation: `deploy`, or KEY=VALUE of [env.randomize] (repeatable).
+        #[arg(long = "perturb", value_name = "NAME|KEY=VALUE")]
+        perturb: Vec<String>,
+    },
+    /// Success and walk metrics under each perturbation group at several magnitudes (JSON).
+    Robustness {
+        /// Policy folder or file (omit with --controller tripod).
+        #[arg(long)]
+        policy: Option<PathBuf>,
+        /// policy or tripod.
+        #[arg(long, default_value = "policy")]
+        controller: String,
+        /// walk, avoid-pit or avoid-slope.
+        #[arg(long, default_value = "walk")]
+        task: String,
+        /// Episodes per cell.
+        #[arg(long, default_value_t = 10)]
+        episodes: usize,
+        /// Seed of the evaluation terrains.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
+        /// Magnitudes (1 = the deploy ranges).
+        #[arg(long, value_delimiter = ',', default_value = "0.5,1")]
+        magnitudes: Vec<f64>,
+        /// Also write the JSON here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
     },
     /// Figures (PNG + SVG) and a results page from run and eval folders.
     Report {
@@ -121,6 +156,33 @@ enum Command {
         /// Output folder.
         #[arg(long, default_value = "report")]
         out: PathBuf,
+    },
+    /// Export a policy's actor for a robot: --format onnx (input `obs`, output `action`).
+    Export {
+        /// Policy folder (policies/<task>/) or policy file.
+        #[arg(long)]
+        policy: PathBuf,
+        /// Output format (onnx).
+        #[arg(long, default_value = "onnx")]
+        format: String,
+        /// Output file.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write reference observations and actions (random ones and one evaluation
+        /// episode) into this folder, for checking an ONNX runtime against them.
+        #[arg(long)]
+        reference: Option<PathBuf>,
+        /// Random observations in the reference.
+        #[arg(long, default_value_t = 1000)]
+        random: usize,
+        /// Seed of the random observations and of the episode's terrain.
+        #[arg(long, default_value_t = 2_000_000_000)]
+        seed: u64,
+    },
+    /// Policy files: add or check the checksum of their tensors.
+    Policy {
+        #[command(subcommand)]
+        action: cmd_policy::PolicyCmd,
     },
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
@@ -162,6 +224,30 @@ enum BenchCmd {
         /// Seconds to measure for.
         #[arg(long, default_value_t = 5.0)]
         seconds: f64,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
+    /// Mutation run of every loader (policy, checkpoint, height map + sidecar, eval folder, config).
+    Fuzz {
+        /// Mutants per loader.
+        #[arg(long, default_value_t = 10_000)]
+        per_loader: usize,
+        /// Seed of the mutations.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
+    /// µs per control step of the robot runtime (policy → servo targets).
+    Runtime {
+        /// Policy folder or file.
+        #[arg(long, default_value = "policies/walk")]
+        policy: PathBuf,
+        /// Control steps per actor.
+        #[arg(long, default_value_t = 20_000)]
+        steps: usize,
         /// Print JSON (the only output format).
         #[arg(long)]
         json: bool,
@@ -215,6 +301,12 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench { what: BenchCmd::Learner { threads, seconds, .. } } => {
             print_json(&hexapod_rl::bench_learner(threads, seconds)?)
         }
+        Command::Bench { what: BenchCmd::Fuzz { per_loader, seed, .. } } => {
+            cmd_bench_fuzz::run(per_loader, seed).map(|_| ())
+        }
+        Command::Bench { what: BenchCmd::Runtime { policy, steps, .. } } => {
+            print_json(&cmd_bench_runtime::run(&policy, steps)?)
+        }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {
             print_json(&cmd_terrain::run(&kind, seed, &out, &sets)?)
@@ -222,11 +314,37 @@ fn run(cli: Cli) -> Result<()> {
         Command::Train { config, out, resume, sets } => {
             cmd_train::run(cmd_train::TrainArgs { config, out, resume, sets }).map(|_| ())
         }
-        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir } => {
-            let args =
-                cmd_eval::EvalArgs { policy, task, controller, preset, episodes, seed, json, trace, out_dir };
+        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir, perturb } => {
+            let perturb = cmd_robustness::perturbation(&perturb)?;
+            let args = cmd_eval::EvalArgs {
+                policy,
+                task,
+                controller,
+                preset,
+                episodes,
+                seed,
+                json,
+                trace,
+                out_dir,
+                perturb,
+            };
             let v = cmd_eval::run(args)?;
             print_json(&v["summary"])
+        }
+        Command::Robustness { policy, controller, task, episodes, seed, magnitudes, out, .. } => {
+            let base = cmd_eval::EvalArgs {
+                policy,
+                task,
+                controller,
+                preset: None,
+                episodes,
+                seed,
+                json: None,
+                trace: None,
+                out_dir: None,
+                perturb: Default::default(),
+            };
+            print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }
         Command::Report { inputs, out } => {
             for f in cmd_report::run(&inputs, &out)? {
@@ -236,6 +354,17 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Demo { out, policies, episodes, seed } => {
             cmd_demo::run(cmd_demo::DemoArgs { out, policies, episodes, seed })
+        }
+        Command::Policy { action } => cmd_policy::run(action),
+        Command::Export { policy, format, out, reference, random, seed } => {
+            print_json(&cmd_export::run(cmd_export::ExportArgs {
+                policy,
+                format,
+                out,
+                reference,
+                random,
+                seed,
+            })?)
         }
         Command::Gait { terrain, seconds, preset, sets, .. } => {
             if terrain != "flat" {

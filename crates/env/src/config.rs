@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::curriculum::Curriculum;
 use crate::gait_prior::GaitPriorConfig;
+use crate::randomize::RandomizeConfig;
 use crate::reward::RewardWeights;
 use crate::task::TaskKind;
 
@@ -162,6 +163,10 @@ pub struct EnvConfig {
     pub termination: TerminationConfig,
     /// Optional tripod-gait prior for the action (not in the paper; off by default; `gait_prior.rs`).
     pub gait_prior: GaitPriorConfig,
+    /// Domain randomisation (`randomize.rs`), all off by default; left out of the written
+    /// config while off, so configs and policies from before it read and write unchanged.
+    #[serde(skip_serializing_if = "RandomizeConfig::is_off")]
+    pub randomize: RandomizeConfig,
 }
 
 impl Default for EnvConfig {
@@ -184,6 +189,7 @@ impl Default for EnvConfig {
             action: ActionConfig::default(),
             termination: TerminationConfig::default(),
             gait_prior: GaitPriorConfig::default(),
+            randomize: RandomizeConfig::default(),
         }
     }
 }
@@ -222,6 +228,7 @@ impl EnvConfig {
                 return Err(crate::EnvError::Config { field, value: v, lo, hi });
             }
         }
-        self.curriculum.validate()
+        self.curriculum.validate()?;
+        self.randomize.validate().map_err(crate::EnvError::Randomize)
     }
 }

@@ -15,6 +15,7 @@ pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
 pub mod privileged;
+pub mod randomize;
 pub mod reflex;
 pub mod reward;
 pub mod steer;
@@ -81,6 +82,9 @@ pub enum EnvError {
     /// A bad gait prior (parameter out of range, unreachable target).
     #[error("{0}")]
     Gait(String),
+    /// A bad `[env.randomize]` range (the message names the key).
+    #[error("{0}")]
+    Randomize(String),
     /// A vector-env worker thread died.
     #[error("{0}")]
     Worker(String),
