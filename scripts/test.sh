@@ -5,3 +5,4 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 scripts/fetch-mujoco.sh
 cargo test --workspace --release "$@"
+scripts/test-replay.sh

@@ -1,13 +1,19 @@
 //! `hexapod eval`: deterministic episodes of a policy (or the tripod gait) on terrains drawn
-//! from a seed; JSON with per-episode metrics and a summary; optional per-step traces.
+//! from a seed; JSON with per-episode metrics and a summary; optional per-step traces and, in an eval
+//! folder, episode 0's body poses for the replay.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use hexapod_env::gait_prior::GaitPriorConfig;
-use hexapod_env::{EnvConfig, TaskKind};
+use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
+use hexapod_replay::frames::BODIES_FILE;
+use hexapod_replay::model::body_names;
+use hexapod_replay::BodyFrames;
 use hexapod_rl::export::ExportedPolicy;
-use hexapod_train::evaluate::{evaluate, Controller, PolicyController, PriorController, TripodController};
+use hexapod_train::evaluate::{
+    evaluate_observed, Controller, PolicyController, PriorController, TripodController,
+};
 
 use crate::fsutil::write_atomic;
 
@@ -66,54 +72,91 @@ fn trace_path(base: &Path, k: usize) -> PathBuf {
     base.with_file_name(format!("{stem}_{k}.csv"))
 }
 
-/// Run the evaluation; returns the eval JSON value.
-pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
-    let task = TaskKind::parse(&a.task)
-        .with_context(|| format!("unknown --task `{}` (walk, avoid-pit, avoid-slope)", a.task))?;
-    if a.episodes == 0 || a.episodes > 10_000 {
-        bail!("--episodes {} outside [1, 10000]", a.episodes);
-    }
-    let (file, eps) = match a.controller.as_str() {
+/// Which controller drives the robot, as `hexapod eval` and `hexapod replay` name it.
+#[derive(Clone)]
+pub struct ControllerArgs {
+    /// `policy`, `tripod` or `reflex`.
+    pub controller: String,
+    /// Gait preset of the scripted controllers (`None`: each one's reported default).
+    pub preset: Option<String>,
+    /// Policy folder or file (for `policy`).
+    pub policy: Option<PathBuf>,
+}
+
+/// Build the env config and controller named by `c` for `task` and hand them to `f`; returns
+/// `f`'s result and, where the eval file should name its policy otherwise than by the
+/// controller, that name.
+pub fn with_controller<T>(
+    c: &ControllerArgs,
+    task: TaskKind,
+    f: impl FnOnce(&EnvConfig, &mut dyn Controller) -> Result<T>,
+) -> Result<(T, Option<String>)> {
+    match c.controller.as_str() {
         "tripod" => {
-            let params = crate::cmd_gait::preset(a.preset.as_deref().unwrap_or("fast"))?;
+            let params = crate::cmd_gait::preset(c.preset.as_deref().unwrap_or("fast"))?;
             let mut ctrl = TripodController::new(params);
-            evaluate(
-                &EnvConfig { task, ..EnvConfig::default() },
-                &mut ctrl as &mut dyn Controller,
-                a.seed,
-                a.episodes,
-            )?
+            Ok((f(&EnvConfig { task, ..EnvConfig::default() }, &mut ctrl)?, None))
         }
         "reflex" => {
             // The tripod steered by the pit reflex, with a zero residual (so the action ranges
             // do not matter). Its default gait is the shipped pit policy's: short, quick steps, so
             // that a foot stands well inside the pit's approach ring before the rim
             // (docs/experiments.md, sessions 6 and 8).
-            let preset = a.preset.as_deref().unwrap_or("brisk");
+            let preset = c.preset.as_deref().unwrap_or("brisk");
             let gait = crate::cmd_gait::preset(preset)?;
             let cfg = EnvConfig {
                 task,
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
                 ..EnvConfig::default()
             };
-            let mut out = evaluate(&cfg, &mut PriorController { name: "reflex".into() }, a.seed, a.episodes)?;
-            out.0.policy = format!("reflex on the {preset} gait");
-            out
+            let out = f(&cfg, &mut PriorController { name: "reflex".into() })?;
+            Ok((out, Some(format!("reflex on the {preset} gait"))))
         }
         "policy" => {
             let dir =
-                a.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
+                c.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
             let path = policy_file(dir)?;
             let mut policy = ExportedPolicy::load(&path)?;
             let cfg = EnvConfig { task, ..env_config_of(&policy, &path)? };
             let name = policy.meta.algo.clone();
-            let mut ctrl = PolicyController { policy: &mut policy, name };
-            let mut out = evaluate(&cfg, &mut ctrl, a.seed, a.episodes)?;
-            out.0.policy = dir.display().to_string();
-            out
+            let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
+            Ok((out, Some(dir.display().to_string())))
         }
         other => bail!("unknown --controller `{other}` (policy, tripod or reflex)"),
+    }
+}
+
+/// The task named `name`.
+pub fn parse_task(name: &str) -> Result<TaskKind> {
+    TaskKind::parse(name).with_context(|| format!("unknown --task `{name}` (walk, avoid-pit, avoid-slope)"))
+}
+
+/// Run the evaluation; returns the eval JSON value. With `out_dir`, episode 0's body poses go to
+/// `bodies.csv` there too, for `hexapod replay --eval-dir`.
+pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
+    let task = parse_task(&a.task)?;
+    if a.episodes == 0 || a.episodes > 10_000 {
+        bail!("--episodes {} outside [1, 10000]", a.episodes);
+    }
+    let c = ControllerArgs {
+        controller: a.controller.clone(),
+        preset: a.preset.clone(),
+        policy: a.policy.clone(),
     };
+    let mut bodies: Option<BodyFrames> = None;
+    let record = a.out_dir.is_some();
+    let ((mut file, eps), label) = with_controller(&c, task, |cfg, ctrl| {
+        let mut observe = |k: usize, env: &mut HexapodEnv, t: f64| {
+            if record && k == 0 {
+                let sim = env.sim_mut();
+                bodies.get_or_insert_with(|| BodyFrames::new(body_names(sim))).record(sim, t);
+            }
+        };
+        Ok(evaluate_observed(cfg, ctrl, a.seed, a.episodes, &mut observe)?)
+    })?;
+    if let Some(label) = label {
+        file.policy = label;
+    }
     if let Some(base) = &a.trace {
         for (k, ep) in eps.iter().enumerate() {
             ep.trace.write_csv(&trace_path(base, k))?;
@@ -121,6 +164,9 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
     }
     if let Some(dir) = &a.out_dir {
         hexapod_train::artifacts::write_eval_dir(dir, &file, &eps)?;
+        if let Some(b) = &bodies {
+            b.write_csv(&dir.join(BODIES_FILE))?;
+        }
     }
     let value = serde_json::to_value(&file)?;
     if let Some(p) = &a.json {

@@ -5,6 +5,7 @@ mod cmd_demo;
 mod cmd_eval;
 mod cmd_gait;
 mod cmd_model;
+mod cmd_replay;
 mod cmd_report;
 mod cmd_terrain;
 mod cmd_train;
@@ -122,6 +123,8 @@ enum Command {
         #[arg(long, default_value = "report")]
         out: PathBuf,
     },
+    /// A 3-D replay of episodes as one self-contained HTML file (plays offline in a browser).
+    Replay(cmd_replay::ReplayArgs),
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
         /// Ground to walk on (flat).
@@ -232,6 +235,11 @@ fn run(cli: Cli) -> Result<()> {
             for f in cmd_report::run(&inputs, &out)? {
                 println!("{}", f.display());
             }
+            Ok(())
+        }
+        Command::Replay(r) => {
+            let out = r.out.clone();
+            println!("{} ({} bytes)", out.display(), cmd_replay::run(r)?);
             Ok(())
         }
         Command::Demo { out, policies, episodes, seed } => {

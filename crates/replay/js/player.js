@@ -42,8 +42,8 @@ function terrainMesh(T) {
       pos.set([x, y, z], 3 * i);
       const a = (z - T.z0) / span;
       const [p, w] = a < 0.5 ? [[lo, mid], a * 2] : [[mid, hi], a * 2 - 1];
-      const grid = Math.abs(x - Math.round(x * 2) / 2) < T.dx * 0.6 || Math.abs(y - Math.round(y * 2) / 2) < T.dy * 0.6;
-      const k = grid ? 0.8 : 1.0;
+      const grid = Math.abs(x - Math.round(x * 2) / 2) < T.dx * 0.5 || Math.abs(y - Math.round(y * 2) / 2) < T.dy * 0.5;
+      const k = grid ? 0.9 : 1.0;
       for (let j = 0; j < 3; j++) col[3 * i + j] = k * (p[0][j] + w * (p[1][j] - p[0][j]));
     }
   }

@@ -17,6 +17,8 @@ use crate::error::{ReplayError, Result};
 /// Numbers per body and frame: position (x, y, z) [m], quaternion (w, x, y, z).
 pub const POSE_LEN: usize = 7;
 const MAGIC: &str = "# hexapod-bodies v1";
+/// File name of episode 0's body poses in an eval folder.
+pub const BODIES_FILE: &str = "bodies.csv";
 const SUFFIXES: [&str; POSE_LEN] = ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"];
 
 /// The recorded frames of one episode.

@@ -70,14 +70,19 @@ fn to_f32<const N: usize>(v: &[f64; N]) -> [f32; N] {
     v.map(|x| x as f32)
 }
 
+/// Names of the bodies of `sim`'s model (MuJoCo order, world left out).
+pub fn body_names(sim: &Sim) -> Vec<String> {
+    let m = sim.model();
+    (1..m.ffi().nbody as usize)
+        .map(|b| m.id_to_name(mjOBJ_BODY, b).map(str::to_string).unwrap_or_else(|| format!("body{b}")))
+        .collect()
+}
+
 impl RobotModel {
     /// Read the bodies and geoms of `sim`'s compiled model.
     pub fn from_sim(sim: &Sim) -> Result<Self> {
         let m = sim.model();
-        let nbody = m.ffi().nbody as usize;
-        let bodies = (1..nbody)
-            .map(|b| m.id_to_name(mjOBJ_BODY, b).map(str::to_string).unwrap_or_else(|| format!("body{b}")))
-            .collect();
+        let bodies = body_names(sim);
         let feet = sim.indices().foot_geoms;
         let mut geoms = Vec::new();
         for g in 0..m.ffi().ngeom as usize {

@@ -117,13 +117,28 @@ pub struct Episode {
     pub ret: f64,
 }
 
+/// Called with the env and the episode time [s] right after reset (t = 0) and after every control
+/// step: where a replay records body poses.
+pub type StepObserver<'a> = &'a mut dyn FnMut(&mut HexapodEnv, f64);
+
 /// Run one episode from `seed` with `ctrl`.
 pub fn run_episode(
     env: &mut HexapodEnv,
     ctrl: &mut dyn Controller,
     seed: u64,
 ) -> Result<Episode, TrainError> {
+    run_episode_observed(env, ctrl, seed, &mut |_, _| {})
+}
+
+/// [`run_episode`], calling `observe` after reset and after every step.
+pub fn run_episode_observed(
+    env: &mut HexapodEnv,
+    ctrl: &mut dyn Controller,
+    seed: u64,
+    observe: StepObserver,
+) -> Result<Episode, TrainError> {
     let mut obs = env.reset(seed)?;
+    observe(env, 0.0);
     let start_yaw = hexapod_sim::attitude::rpy(env.sim_mut().torso_quat())[2];
     let mut act = vec![0.0f32; 18];
     let (mut rows, mut ret) = (Vec::with_capacity(env.max_steps()), 0.0);
@@ -145,6 +160,7 @@ pub fn run_episode(
         });
         ret += s.reward;
         obs = s.obs;
+        observe(env, t);
         if s.terminated || s.truncated {
             break s.terminated;
         }
@@ -159,6 +175,16 @@ pub fn eval_episode_seed(seed: u64, k: usize) -> u64 {
     episode_seed(seed, usize::MAX, k as u64)
 }
 
+/// The evaluation protocol's env config. One protocol for every controller, whatever its training
+/// used: an early end at the rim would make an entry look like a fall and hide whether the robot
+/// got out again, and every evaluation episode has its obstacle.
+pub fn eval_config(cfg: &EnvConfig) -> EnvConfig {
+    let mut cfg = cfg.clone();
+    cfg.termination.pit_entry = false;
+    cfg.obstacle_prob = 1.0;
+    cfg
+}
+
 /// Evaluate `ctrl` for `episodes` episodes on terrains drawn from `seed`.
 pub fn evaluate(
     cfg: &EnvConfig,
@@ -166,19 +192,26 @@ pub fn evaluate(
     seed: u64,
     episodes: usize,
 ) -> Result<(EvalFile, Vec<Episode>), TrainError> {
-    // One protocol for every controller, whatever its training used: an early end at the rim
-    // would make an entry look like a fall and hide whether the robot got out again, and every
-    // evaluation episode has its obstacle.
-    let mut cfg = cfg.clone();
-    cfg.termination.pit_entry = false;
-    cfg.obstacle_prob = 1.0;
+    evaluate_observed(cfg, ctrl, seed, episodes, &mut |_, _, _| {})
+}
+
+/// [`evaluate`], calling `observe(k, env, t)` after reset and after every step of episode k.
+pub fn evaluate_observed(
+    cfg: &EnvConfig,
+    ctrl: &mut dyn Controller,
+    seed: u64,
+    episodes: usize,
+    observe: &mut dyn FnMut(usize, &mut HexapodEnv, f64),
+) -> Result<(EvalFile, Vec<Episode>), TrainError> {
+    let cfg = eval_config(cfg);
     let task = eval_task(cfg.task);
     let mut env = HexapodEnv::new(cfg)?;
     let params = MetricParams::default();
     let (mut metrics, mut obstacles) = (Vec::with_capacity(episodes), Vec::with_capacity(episodes));
     let mut eps = Vec::with_capacity(episodes);
     for k in 0..episodes {
-        let ep = run_episode(&mut env, ctrl, eval_episode_seed(seed, k))?;
+        let ep =
+            run_episode_observed(&mut env, ctrl, eval_episode_seed(seed, k), &mut |e, t| observe(k, e, t))?;
         let obstacle = obstacle_of(&ep.terrain);
         metrics.push(episode_metrics(&ep.trace, &obstacle, task, &params)?);
         obstacles.push(obstacle);
