@@ -3,14 +3,23 @@
 //! steered by the blind pit reflex) on the three tasks, on held-out terrain
 //! seeds, and writes the report with the shipped training curves (`policies/curves/`). Each avoid
 //! policy is also run on obstacle-free perlin ground (`<out>/controls/`), the check that its
-//! detour answers the obstacle.
+//! detour answers the obstacle. Each task with a shipped policy also gets a 3-D replay of its first
+//! episode, the policy against the tripod gait on the same terrain (`<out>/replay/<task>.html`),
+//! and a strip of frames of the policy (`<out>/fig16_strip_<task>.png`), linked from the report.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
+use hexapod_eval::report::ReplayLink;
+use hexapod_eval::Task;
+use hexapod_replay::{strip, Layout};
+
 use crate::cmd_eval::{self, EvalArgs};
-use crate::cmd_report;
+use crate::{cmd_replay, cmd_report};
+
+/// Frames in each task's strip.
+const STRIP_FRAMES: usize = 5;
 
 /// Demo settings.
 pub struct DemoArgs {
@@ -42,11 +51,33 @@ fn eval_into(dir: &Path, a: EvalArgs, label: &str) -> Result<()> {
     Ok(())
 }
 
+/// The replay of `task` from its policy and tripod eval folders under `evals`, written under `out`.
+fn write_replay(evals: &Path, out: &Path, task: &str) -> Result<ReplayLink> {
+    let runs = [
+        cmd_replay::read_eval_run(&evals.join(format!("{task}_policy")))?,
+        cmd_replay::read_eval_run(&evals.join(format!("{task}_tripod")))?,
+    ];
+    let model = cmd_replay::exported_model()?;
+    let strip_name = format!("fig16_strip_{task}.png");
+    let times = strip::write_strip(&model, &runs[0], STRIP_FRAMES, &out.join(&strip_name))?;
+    let page = format!("replay/{task}.html");
+    let title = format!("hexapod demo: {} against {} on {task}", runs[0].name, runs[1].name);
+    let bytes = cmd_replay::write_page(&title, model, &runs, Layout::Overlay, &out.join(&page))?;
+    println!("{:32} {} ({bytes} bytes)", format!("replay of {task}"), out.join(&page).display());
+    Ok(ReplayLink {
+        task: Task::ALL.into_iter().find(|t| t.name() == task).with_context(|| format!("task `{task}`"))?,
+        controllers: runs.iter().map(|r| r.name.clone()).collect(),
+        page,
+        strip: Some((strip_name, times)),
+    })
+}
+
 /// Run the demo.
 pub fn run(d: DemoArgs) -> Result<()> {
     let runs = d.out.join("evals");
     std::fs::create_dir_all(&runs).with_context(|| format!("cannot create `{}`", runs.display()))?;
     let mut inputs = vec![runs.clone()];
+    let mut replays = Vec::new();
     for task in ["walk", "avoid-pit", "avoid-slope"] {
         let base = EvalArgs {
             policy: None,
@@ -76,12 +107,15 @@ pub fn run(d: DemoArgs) -> Result<()> {
         let reflex = EvalArgs { controller: "reflex".into(), ..base.clone() };
         eval_into(&runs.join(format!("{task}_tripod")), base, &format!("tripod on {task}"))?;
         eval_into(&runs.join(format!("{task}_reflex")), reflex, &format!("pit reflex on {task}"))?;
+        if runs.join(format!("{task}_policy")).is_dir() {
+            replays.push(write_replay(&runs, &d.out, task)?);
+        }
     }
     let curves = d.policies.join("curves");
     if curves.is_dir() {
         inputs.push(curves);
     }
-    let files = cmd_report::run(&inputs, &d.out)?;
+    let files = cmd_report::run_with_replays(&inputs, &d.out, replays)?;
     let md = files.iter().find(|f| f.extension().is_some_and(|e| e == "md"));
     println!(
         "report: {} ({} files in {})",

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Result};
-use hexapod_eval::report::{write_report, ReportInputs};
+use hexapod_eval::report::{write_report, ReplayLink, ReportInputs};
 use hexapod_train::artifacts::{group_curves, read_eval_dir, read_training_curve};
 
 /// Collect eval folders and training-curve folders under `inputs` (searched two levels deep).
@@ -34,12 +34,22 @@ pub fn collect(inputs: &[PathBuf]) -> Result<ReportInputs> {
         }
     }
     runs.sort_by(|a, b| (a.eval.task, &a.label).cmp(&(b.eval.task, &b.label)));
-    Ok(ReportInputs { title: "hexapod: blind JetHexa results".into(), training: group_curves(curves), runs })
+    Ok(ReportInputs {
+        title: "hexapod: blind JetHexa results".into(),
+        training: group_curves(curves),
+        runs,
+        replays: Vec::new(),
+    })
 }
 
 /// Write the report for `inputs` into `out`; returns the files written.
 pub fn run(inputs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
-    let r = collect(inputs)?;
+    run_with_replays(inputs, out, Vec::new())
+}
+
+/// [`run`], with links to replay pages already written under `out`.
+pub fn run_with_replays(inputs: &[PathBuf], out: &Path, replays: Vec<ReplayLink>) -> Result<Vec<PathBuf>> {
+    let r = ReportInputs { replays, ..collect(inputs)? };
     if r.runs.is_empty() && r.training.is_empty() {
         bail!("no eval folders (eval.json) or run folders (scalars.csv + config.toml) found");
     }

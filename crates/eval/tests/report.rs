@@ -73,6 +73,7 @@ fn report_writes_every_figure_non_empty() {
             run("SAC", 0.15, Task::AvoidPit, pit, detour(1.6, 0.55, 1.0)),
             run("SAC", 0.45, Task::AvoidSlope, hill, detour(1.8, 0.65, -1.0)),
         ],
+        replays: vec![],
     };
     let dir = std::env::var_os("HEXAPOD_EVAL_REPORT_DIR")
         .map(PathBuf::from)

@@ -29,4 +29,19 @@ pub struct ReportInputs {
     pub training: Vec<AlgoCurves>,
     /// Evaluations.
     pub runs: Vec<EvalRun>,
+    /// 3-D replay pages and strips of frames already written next to the report.
+    pub replays: Vec<ReplayLink>,
+}
+
+/// A replay page of one task (and its strip of frames), as a link from the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReplayLink {
+    /// The task.
+    pub task: crate::metrics::Task,
+    /// Names of the controllers it shows.
+    pub controllers: Vec<String>,
+    /// The page, relative to the report.
+    pub page: String,
+    /// The strip of frames (PNG), relative to the report, and the time of each frame [s].
+    pub strip: Option<(String, Vec<f64>)>,
 }

@@ -139,6 +139,7 @@ pub fn report_markdown(inputs: &ReportInputs, figures: &[String], paper: &PaperR
             let _ = writeln!(out, "![{f}]({f})\n");
         }
     }
+    out.push_str(&super::replays::replay_section(&inputs.replays));
     out.push_str("## Every statistic of every run\n\n");
     for run in &inputs.runs {
         let _ = writeln!(

@@ -2,8 +2,9 @@
 
 mod inputs;
 mod markdown;
+mod replays;
 mod write;
 
-pub use inputs::{EvalRun, ReportInputs};
+pub use inputs::{EvalRun, ReplayLink, ReportInputs};
 pub use markdown::{comparison_table, fmt_num, full_table, report_markdown};
 pub use write::write_report;
