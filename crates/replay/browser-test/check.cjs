@@ -1,7 +1,7 @@
 // Opens a replay page in headless Chromium (the system's, through puppeteer-core) and checks it:
 // no console error, no page error and no network request; the slider ends at the episode length;
 // `#t=SECONDS` opens paused at that time; screenshots at t = 0 and t = 5 differ where the robot is;
-// every colour of the robot's geoms shows in the frame. Exit status 0 when all hold, 1 otherwise.
+// every colour of the robot's geoms shows in the frame; → steps, ↑ speeds up, space plays. Exit status 0 when all hold, 1 otherwise.
 //
 // usage: node check.cjs PAGE.html --duration SECONDS [--shots DIR]
 //   PUPPETEER_DIR: folder whose node_modules holds puppeteer-core; CHROMIUM: the browser binary.
@@ -121,6 +121,16 @@ async function main() {
     };
     const a = await shoot(0), b = await shoot(5);
     const colours = await tab.evaluate(() => window.hexapodReplay.colours);
+    // Keyboard as in video players: → one control step, ↑ faster, space plays.
+    const dt = await tab.evaluate(() => JSON.parse(document.getElementById('replay-data').textContent).dt);
+    await tab.keyboard.press('ArrowRight');
+    const stepped = await tab.evaluate(() => window.hexapodReplay.time);
+    if (Math.abs(stepped - (5 + dt)) > 1e-9) failures.push(`→ moved to ${stepped} s, expected ${5 + dt} s`);
+    await tab.keyboard.press('ArrowUp');
+    const speed = await tab.$eval('#speed', (e) => e.value);
+    if (speed !== '2') failures.push(`↑ set the speed to ${speed}×, expected 2×`);
+    await tab.keyboard.press(' ');
+    if (!(await tab.evaluate(() => window.hexapodReplay.playing))) failures.push('space did not start playback');
     for (let r = 0; r < a.boxes.length; r++) {
       const ba = clampBox(a.boxes[r], a.img), bb = clampBox(b.boxes[r], b.img);
       const share = changedShare(a.img, b.img, union(ba, bb));

@@ -164,7 +164,7 @@ fn bodies_of_header(head: &str) -> std::result::Result<Vec<String>, String> {
     let cells: Vec<&str> = head.split(',').map(str::trim).collect();
     if cells.len() < 2 + POSE_LEN
         || cells[..2] != ["t_s", "contact_mask"]
-        || (cells.len() - 2) % POSE_LEN != 0
+        || !(cells.len() - 2).is_multiple_of(POSE_LEN)
     {
         return Err("header must be `t_s,contact_mask,` then 7 columns per body".into());
     }
