@@ -6,3 +6,4 @@ cd "$root"
 scripts/fetch-mujoco.sh
 cargo test --workspace --release "$@"
 scripts/test-onnx.sh
+scripts/test-replay.sh

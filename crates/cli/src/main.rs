@@ -9,6 +9,7 @@ mod cmd_export;
 mod cmd_gait;
 mod cmd_model;
 mod cmd_policy;
+mod cmd_replay;
 mod cmd_report;
 mod cmd_robustness;
 mod cmd_terrain;
@@ -184,6 +185,8 @@ enum Command {
         #[command(subcommand)]
         action: cmd_policy::PolicyCmd,
     },
+    /// A 3-D replay of episodes as one self-contained HTML file (plays offline in a browser).
+    Replay(cmd_replay::ReplayArgs),
     /// Run the scripted tripod gait and print a JSON summary.
     Gait {
         /// Ground to walk on (flat).
@@ -350,6 +353,11 @@ fn run(cli: Cli) -> Result<()> {
             for f in cmd_report::run(&inputs, &out)? {
                 println!("{}", f.display());
             }
+            Ok(())
+        }
+        Command::Replay(r) => {
+            let out = r.out.clone();
+            println!("{} ({} bytes)", out.display(), cmd_replay::run(r)?);
             Ok(())
         }
         Command::Demo { out, policies, episodes, seed } => {

@@ -86,6 +86,7 @@ fn report_writes_every_figure_non_empty() {
             run("SAC", 0.45, Task::AvoidSlope, hill, detour(1.8, 0.65, -1.0)),
             run("reflex", 0.2, Task::Mixed, course, detour(1.0, 0.6, -1.0)),
         ],
+        replays: vec![],
     };
     let dir = std::env::var_os("HEXAPOD_EVAL_REPORT_DIR")
         .map(PathBuf::from)
