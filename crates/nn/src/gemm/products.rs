@@ -1,5 +1,8 @@
 //! The three products, their one-wide fast paths and the block split.
 
+use super::dispatch::{active_kernel, Kernel, KernelError};
+use super::kernels::spec;
+use super::packed::{self, Strides};
 use super::record::{record, GemmKind};
 use super::threads::split_count;
 
@@ -18,13 +21,6 @@ impl SendPtr {
     fn get(self) -> *mut f32 {
         self.0
     }
-}
-
-/// One strided operand description.
-#[derive(Clone, Copy)]
-struct Strides {
-    rs: isize,
-    cs: isize,
 }
 
 /// A fused element-wise pass over finished rows of C: `epi(first_row, rows)`, where `rows`
@@ -84,7 +80,7 @@ fn sgemm(
     });
 }
 
-/// One single-threaded `matrixmultiply` product on raw strided operands.
+/// One single-threaded product on raw strided operands with the [`active_kernel`].
 ///
 /// # Safety
 /// The pointers with their strides must cover an `m×k`, `k×n` and `m×n` block, and no other
@@ -97,7 +93,29 @@ unsafe fn block(
     (c, sc): (*mut f32, Strides),
 ) {
     // SAFETY: forwarded from the caller's contract.
-    unsafe { matrixmultiply::sgemm(m, k, n, 1.0, a, sa.rs, sa.cs, b, sb.rs, sb.cs, beta, c, sc.rs, sc.cs) }
+    unsafe { block_with(active_kernel(), (m, k, n), (a, sa), (b, sb), beta, (c, sc)) }
+}
+
+/// [`block`] with a given kernel.
+///
+/// # Safety
+/// As [`block`]; the CPU must run `kernel` ([`Kernel::runs_here`]).
+pub(super) unsafe fn block_with(
+    kernel: Kernel,
+    (m, k, n): (usize, usize, usize),
+    (a, sa): (*const f32, Strides),
+    (b, sb): (*const f32, Strides),
+    beta: f32,
+    (c, sc): (*mut f32, Strides),
+) {
+    match spec(kernel) {
+        // SAFETY: forwarded; the packed kernels need unit column stride in C.
+        Some(s) if sc.cs == 1 => unsafe { packed::gemm(s, (m, k, n), a, sa, b, sb, beta, c, sc.rs as usize) },
+        // SAFETY: forwarded from the caller's contract.
+        _ => unsafe {
+            matrixmultiply::sgemm(m, k, n, 1.0, a, sa.rs, sa.cs, b, sb.rs, sb.cs, beta, c, sc.rs, sc.cs)
+        },
+    }
 }
 
 /// Calls `f(lo, hi)` on `parts` near-equal sub-ranges of `[lo, hi)` in parallel (rayon::join).
@@ -157,9 +175,7 @@ pub fn gemm_nt_epi(
         }
         return;
     }
-    let sa = Strides { rs: k as isize, cs: 1 };
-    let sb = Strides { rs: 1, cs: k as isize };
-    let sc = Strides { rs: n as isize, cs: 1 };
+    let (sa, sb, sc) = strides(GemmKind::Nt, m, n, k);
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc, epi);
 }
 
@@ -197,9 +213,7 @@ pub fn gemm_nn_epi(
         }
         return;
     }
-    let sa = Strides { rs: k as isize, cs: 1 };
-    let sb = Strides { rs: n as isize, cs: 1 };
-    let sc = Strides { rs: n as isize, cs: 1 };
+    let (sa, sb, sc) = strides(GemmKind::Nn, m, n, k);
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc, epi);
 }
 
@@ -221,8 +235,39 @@ pub fn gemm_tn(m: usize, n: usize, k: usize, a: &[f32], b: &[f32], beta: f32, c:
         }
         return;
     }
-    let sa = Strides { rs: 1, cs: m as isize };
-    let sb = Strides { rs: n as isize, cs: 1 };
-    let sc = Strides { rs: n as isize, cs: 1 };
+    let (sa, sb, sc) = strides(GemmKind::Tn, m, n, k);
     sgemm((m, k, n), a, sa, b, sb, beta, c, sc, None);
+}
+
+/// Operand strides of a product of `kind` on contiguous row-major buffers.
+fn strides(kind: GemmKind, m: usize, n: usize, k: usize) -> (Strides, Strides, Strides) {
+    let row_major = |cols: usize| Strides { rs: cols as isize, cs: 1 };
+    let sc = row_major(n);
+    match kind {
+        GemmKind::Nt => (row_major(k), Strides { rs: 1, cs: k as isize }, sc),
+        GemmKind::Nn => (row_major(k), row_major(n), sc),
+        GemmKind::Tn => (Strides { rs: 1, cs: m as isize }, row_major(n), sc),
+    }
+}
+
+/// One product of `kind` (shapes as in [`gemm_nt`], [`gemm_nn`], [`gemm_tn`]) on the calling
+/// thread with a given kernel, bypassing the one-wide fast paths: for comparing kernels.
+#[allow(clippy::too_many_arguments)]
+pub fn product_with(
+    kernel: Kernel,
+    kind: GemmKind,
+    (m, n, k): (usize, usize, usize),
+    a: &[f32],
+    b: &[f32],
+    beta: f32,
+    c: &mut [f32],
+) -> Result<(), KernelError> {
+    if !kernel.runs_here() {
+        return Kernel::from_name(kernel.name()).map(|_| ());
+    }
+    assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n, "product_with shape");
+    let (sa, sb, sc) = strides(kind, m, n, k);
+    // SAFETY: the slices cover the operands (asserted); the CPU runs the kernel (checked).
+    unsafe { block_with(kernel, (m, k, n), (a.as_ptr(), sa), (b.as_ptr(), sb), beta, (c.as_mut_ptr(), sc)) };
+    Ok(())
 }
