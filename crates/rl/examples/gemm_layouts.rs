@@ -9,7 +9,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for _ in 0..5 {
             for (i, kind) in [GemmKind::Nt, GemmKind::Nn, GemmKind::Tn].into_iter().enumerate() {
                 let s = GemmShape { kind, m, n, k };
-                best[i] = best[i].min(time_shapes(std::slice::from_ref(&s), &t, 0.05));
+                best[i] = best[i].min(time_shapes(
+                    std::slice::from_ref(&s),
+                    &t,
+                    0.05,
+                    hexapod_rl::bench::Clock::Wall,
+                ));
             }
         }
         let g = |dt: f64| 2.0 * (m * n * k) as f64 / dt / 1e9;

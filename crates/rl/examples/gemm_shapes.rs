@@ -5,7 +5,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t = hexapod_nn::Threads::new(1)?;
     let mut total = 0.0;
     for s in &shapes {
-        let dt = time_shapes(std::slice::from_ref(s), &t, 0.05);
+        let dt = time_shapes(std::slice::from_ref(s), &t, 0.05, hexapod_rl::bench::Clock::Wall);
         total += dt;
         println!(
             "{:?} {:>4}x{:>4}x{:>4}  {:7.1} us  {:6.1} GFLOP/s",

@@ -58,7 +58,7 @@ pub mod replay;
 pub mod sac;
 pub mod td3;
 
-pub use bench::{bench_learner, LearnerBench};
+pub use bench::{bench_learner, compare_kernels, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};

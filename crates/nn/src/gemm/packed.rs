@@ -95,11 +95,19 @@ pub(super) unsafe fn gemm(
                 for ic in (0..m).step_by(MC) {
                     let mc = MC.min(m - ic);
                     let asrc = a.wrapping_offset(ic as isize * sa.rs + pc as isize * sa.cs);
-                    // SAFETY: as for B.
-                    unsafe { pack_a(mc, kc, asrc, sa, spec.mr, pa) };
+                    // Row-major A is read in place (MR sequential streams); A stored transposed
+                    // (`dW = dZᵀ·X`) would touch kc cache lines per tile, so it is packed.
+                    let pack_a_here = sa.rs == 1 && sa.cs != 1;
+                    let (ablk, sab) = if pack_a_here {
+                        // SAFETY: as for B.
+                        unsafe { pack_a(mc, kc, asrc, sa, spec.mr, pa) };
+                        (pa.cast_const(), Strides { rs: 1, cs: spec.mr as isize })
+                    } else {
+                        (asrc, sa)
+                    };
                     let cblk = c.wrapping_add(ic * ldc + jc);
                     // SAFETY: the tiles cover rows ic..ic+mc, columns jc..jc+nc of C.
-                    unsafe { tiles(spec, (mc, kc, nc), pa, pb, beta, cblk, ldc) };
+                    unsafe { tiles(spec, (mc, kc, nc), (ablk, sab, pack_a_here), pb, beta, cblk, ldc) };
                 }
             }
         }
@@ -113,7 +121,7 @@ pub(super) unsafe fn gemm(
 unsafe fn tiles(
     spec: Spec,
     (mc, kc, nc): (usize, usize, usize),
-    pa: *const f32,
+    (a, sa, packed_a): (*const f32, Strides, bool),
     pb: *const f32,
     beta: f32,
     c: *mut f32,
@@ -122,7 +130,11 @@ unsafe fn tiles(
     for jr in (0..nc).step_by(spec.nr) {
         let bp = pb.wrapping_add(jr * kc);
         for ir in (0..mc).step_by(spec.mr) {
+            // A packed into panels: panel ir/mr starts at ir·kc; in place: at row ir.
+            let ap = if packed_a { a.wrapping_add(ir * kc) } else { a.wrapping_offset(ir as isize * sa.rs) };
             let t = Tile {
+                ars: sa.rs,
+                acs: sa.cs,
                 c: c.wrapping_add(ir * ldc + jr),
                 ldc,
                 beta,
@@ -130,44 +142,51 @@ unsafe fn tiles(
                 cols: spec.nr.min(nc - jr),
             };
             // SAFETY: panels hold kc·mr and kc·nr floats; the tile's valid part lies in C.
-            unsafe { (spec.tile)(kc, pa.wrapping_add(ir * kc), bp, &t) };
+            unsafe { (spec.tile)(kc, ap, bp, &t) };
         }
     }
 }
 
-/// Packs the `mc×kc` block of A into `mr`-row panels: `out[q·mr·kc + p·mr + i] = A[q·mr + i, p]`,
-/// rows past `mc` zero.
+/// Packs the `mc×kc` block of A (stored with unit row stride, `A[i, p] = a[i + p·cs]`) into
+/// `mr`-row panels: `out[q·mr·kc + p·mr + i] = A[q·mr + i, p]`, rows past `mc` zero.
 ///
 /// # Safety
-/// `a` with `s` covers the block; `out` holds ⌈mc/mr⌉·mr·kc floats.
+/// `a` with `s` covers the block; `out` holds ⌈mc/mr⌉·mr·kc floats; `s.rs == 1`.
 unsafe fn pack_a(mc: usize, kc: usize, a: *const f32, s: Strides, mr: usize, out: *mut f32) {
+    debug_assert_eq!(s.rs, 1);
     for q in 0..mc.div_ceil(mr) {
         let rows = mr.min(mc - q * mr);
         // SAFETY: panel q lies inside `out`; every read is inside the block.
         unsafe {
-            let dst = out.add(q * mr * kc);
-            let src = a.offset((q * mr) as isize * s.rs);
-            // Read along whichever direction of A is contiguous.
-            if s.cs == 1 {
-                for i in 0..rows {
-                    let row = src.offset(i as isize * s.rs);
+            let (dst, src) = (out.add(q * mr * kc), a.add(q * mr));
+            match (rows == mr, mr) {
+                (true, 6) => copy_columns::<6>(kc, src, s.cs, dst),
+                (true, 12) => copy_columns::<12>(kc, src, s.cs, dst),
+                (true, 8) => copy_columns::<8>(kc, src, s.cs, dst),
+                (true, 4) => copy_columns::<4>(kc, src, s.cs, dst),
+                _ => {
                     for p in 0..kc {
-                        *dst.add(p * mr + i) = *row.add(p);
-                    }
-                }
-            } else {
-                for p in 0..kc {
-                    let col = src.offset(p as isize * s.cs);
-                    for i in 0..rows {
-                        *dst.add(p * mr + i) = *col.offset(i as isize * s.rs);
+                        let col = src.offset(p as isize * s.cs);
+                        std::ptr::copy_nonoverlapping(col, dst.add(p * mr), rows);
+                        std::ptr::write_bytes(dst.add(p * mr + rows), 0, mr - rows);
                     }
                 }
             }
-            for p in 0..kc {
-                for i in rows..mr {
-                    *dst.add(p * mr + i) = 0.0;
-                }
-            }
+        }
+    }
+}
+
+/// `dst[p·MR .. p·MR + MR] = src[p·cs .. p·cs + MR]` for `p < kc` (one full panel of A or B).
+///
+/// # Safety
+/// Both ranges are valid for every `p`.
+#[inline(always)]
+unsafe fn copy_columns<const MR: usize>(kc: usize, src: *const f32, cs: isize, dst: *mut f32) {
+    for p in 0..kc {
+        // SAFETY: forwarded from the caller.
+        unsafe {
+            let v = src.offset(p as isize * cs).cast::<[f32; MR]>().read_unaligned();
+            dst.add(p * MR).cast::<[f32; MR]>().write_unaligned(v);
         }
     }
 }
@@ -185,10 +204,18 @@ unsafe fn pack_b(kc: usize, nc: usize, b: *const f32, s: Strides, nr: usize, out
             let dst = out.add(q * nr * kc);
             let src = b.offset((q * nr) as isize * s.cs);
             if s.cs == 1 {
-                for p in 0..kc {
-                    let row = src.offset(p as isize * s.rs);
-                    std::ptr::copy_nonoverlapping(row, dst.add(p * nr), cols);
-                    std::ptr::write_bytes(dst.add(p * nr + cols), 0, nr - cols);
+                match (cols == nr, nr) {
+                    (true, 16) => copy_columns::<16>(kc, src, s.rs, dst),
+                    (true, 32) => copy_columns::<32>(kc, src, s.rs, dst),
+                    (true, 8) => copy_columns::<8>(kc, src, s.rs, dst),
+                    _ => {
+                        for p in 0..kc {
+                            let row = src.offset(p as isize * s.rs);
+                            for j in 0..nr {
+                                *dst.add(p * nr + j) = if j < cols { *row.add(j) } else { 0.0 };
+                            }
+                        }
+                    }
                 }
             } else {
                 for j in 0..cols {

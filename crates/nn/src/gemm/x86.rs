@@ -8,7 +8,7 @@
 //! Both come from one macro body, so the AVX-512 kernel is the AVX2 kernel with wider vectors
 //! and more rows; the tests run each kernel the CPU has against the portable reference.
 
-use super::kernels::{store_scalar, Tile};
+use super::kernels::{a_rows, store_scalar, Tile};
 use std::arch::x86_64::*;
 
 macro_rules! tile_kernel {
@@ -23,13 +23,15 @@ macro_rules! tile_kernel {
             const MR: usize = $mr;
             const NR: usize = 2 * $w;
             let mut acc: [[$v; 2]; MR] = [[$zero(); 2]; MR];
+            let rows = a_rows::<MR>(a, t);
             for p in 0..kc {
-                // SAFETY: B panels are 64-byte aligned with NR floats per step; A has MR.
+                // SAFETY: B panels are 64-byte aligned with NR floats per step; every row of
+                // A has kc elements at stride acs.
                 unsafe {
                     let b0 = $load(b.add(p * NR));
                     let b1 = $load(b.add(p * NR + $w));
                     for (i, row) in acc.iter_mut().enumerate() {
-                        let ai = $set1(*a.add(p * MR + i));
+                        let ai = $set1(*rows[i].offset(p as isize * t.acs));
                         row[0] = $fmadd(ai, b0, row[0]);
                         row[1] = $fmadd(ai, b1, row[1]);
                     }

@@ -1,0 +1,15 @@
+//! SAC updates with the paper's networks, kernels interleaved (also a profiler's target):
+//! `cargo run --release -p hexapod-rl --example update_loop -- SECONDS THREADS KERNEL...`.
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let seconds: f64 = args.next().map_or(Ok(5.0), |s| s.parse())?;
+    let threads: usize = args.next().map_or(Ok(1), |s| s.parse())?;
+    let kernels = args.map(|k| hexapod_nn::gemm::Kernel::from_name(&k)).collect::<Result<Vec<_>, _>>()?;
+    for r in hexapod_rl::compare_kernels(threads, seconds, &kernels)? {
+        println!(
+            "{:<15} {:7.1} steps/s  (windows {:.1}–{:.1})",
+            r.kernel, r.grad_steps_per_s, r.min_max.0, r.min_max.1
+        );
+    }
+    Ok(())
+}
