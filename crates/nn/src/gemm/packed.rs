@@ -1,12 +1,16 @@
-//! The blocked, packed single-threaded product `C = op(A)·op(B) + βC` around a register-tile
-//! micro-kernel (the BLIS loop order).
+//! The blocked single-threaded product `C = op(A)·op(B) + βC` around a register-tile
+//! micro-kernel.
 //!
 //! Loops, outer to inner: columns of C in blocks of [`NC`], the inner dimension in blocks of
-//! [`KC`] (B's block packed into `NR`-wide panels, zero-padded), rows in blocks of [`MC`] (A's
-//! block packed into `MR`-tall panels), then one `MR×NR` tile per (B panel, A panel). One
-//! B panel (`KC·NR` floats, 16–32 KiB) stays in L1 while the A panels of a row block (≤ 144 KiB)
-//! stream from L2. Each element of C is summed over `k` by one accumulator in order
-//! `p = 0, 1, …`; the first `KC` block applies β, later blocks add to C.
+//! [`KC`] (B's block packed into `NR`-wide panels, zero-padded), rows in blocks of [`MC`], then
+//! one `MR×NR` tile per (A rows, B panel). Row-major A (forward `X·Wᵀ`, `dX = dZ·W`) is read
+//! in place: a tile's `MR` rows stay in L1 while the B panels stream from L2. A stored
+//! transposed (`dW = dZᵀ·X`) would touch `kc` cache lines per tile, so it is packed into
+//! `MR`-row panels and the BLIS order is used (one B panel in L1, A panels from L2). Packing
+//! every A was measured slower on the learner's update (`docs/speed-kernels.md`).
+//!
+//! Each element of C is summed over `k` by one accumulator in order `p = 0, 1, …`; the first
+//! `KC` block applies β, later blocks add to C.
 
 use super::kernels::{Tile, TileFn};
 use std::cell::RefCell;
@@ -127,22 +131,30 @@ unsafe fn tiles(
     c: *mut f32,
     ldc: usize,
 ) {
-    for jr in (0..nc).step_by(spec.nr) {
-        let bp = pb.wrapping_add(jr * kc);
+    let tile = |ir: usize, jr: usize| {
+        // A packed into panels: panel ir/mr starts at ir·kc; in place: at row ir.
+        let ap = if packed_a { a.wrapping_add(ir * kc) } else { a.wrapping_offset(ir as isize * sa.rs) };
+        let t = Tile {
+            ars: sa.rs,
+            acs: sa.cs,
+            c: c.wrapping_add(ir * ldc + jr),
+            ldc,
+            beta,
+            rows: spec.mr.min(mc - ir),
+            cols: spec.nr.min(nc - jr),
+        };
+        // SAFETY: panels hold kc·mr and kc·nr floats; the tile's valid part lies in C.
+        unsafe { (spec.tile)(kc, ap, pb.wrapping_add(jr * kc), &t) };
+    };
+    if packed_a {
+        // One B panel stays in L1 while the packed A panels stream from L2 (BLIS order).
+        for jr in (0..nc).step_by(spec.nr) {
+            (0..mc).step_by(spec.mr).for_each(|ir| tile(ir, jr));
+        }
+    } else {
+        // In-place A: its MR rows stay in L1 while the packed B panels stream from L2.
         for ir in (0..mc).step_by(spec.mr) {
-            // A packed into panels: panel ir/mr starts at ir·kc; in place: at row ir.
-            let ap = if packed_a { a.wrapping_add(ir * kc) } else { a.wrapping_offset(ir as isize * sa.rs) };
-            let t = Tile {
-                ars: sa.rs,
-                acs: sa.cs,
-                c: c.wrapping_add(ir * ldc + jr),
-                ldc,
-                beta,
-                rows: spec.mr.min(mc - ir),
-                cols: spec.nr.min(nc - jr),
-            };
-            // SAFETY: panels hold kc·mr and kc·nr floats; the tile's valid part lies in C.
-            unsafe { (spec.tile)(kc, ap, bp, &t) };
+            (0..nc).step_by(spec.nr).for_each(|jr| tile(ir, jr));
         }
     }
 }
