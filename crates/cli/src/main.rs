@@ -1,6 +1,8 @@
 //! The `hexapod` command line: raw arguments → validated settings → one library call.
 
+mod cmd_bench_learner;
 mod cmd_bench_timestep;
+mod cmd_bench_train;
 mod cmd_demo;
 mod cmd_eval;
 mod cmd_gait;
@@ -162,6 +164,28 @@ enum BenchCmd {
         /// Seconds to measure for.
         #[arg(long, default_value_t = 5.0)]
         seconds: f64,
+        /// SGEMM kernel (avx512, avx2-fma, neon, portable-fma, portable, matrixmultiply);
+        /// default: the fastest this CPU runs.
+        #[arg(long)]
+        kernel: Option<String>,
+        /// Also time the whole update with every fast kernel, interleaved.
+        #[arg(long)]
+        compare_kernels: bool,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
+    /// SAC training env steps/s against the learner's own update rate and the env's step rate.
+    Train {
+        /// Training config (SAC).
+        #[arg(long, default_value = "configs/sac_walk_quick.toml")]
+        config: PathBuf,
+        /// Env steps per timed repeat.
+        #[arg(long, default_value_t = 200)]
+        steps: u64,
+        /// Interleaved repeats.
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
         /// Print JSON (the only output format).
         #[arg(long)]
         json: bool,
@@ -212,8 +236,11 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench { what: BenchCmd::Sim { steps, .. } } => {
             print_json(&hexapod_env::bench::bench_sim(steps)?)
         }
-        Command::Bench { what: BenchCmd::Learner { threads, seconds, .. } } => {
-            print_json(&hexapod_rl::bench_learner(threads, seconds)?)
+        Command::Bench { what: BenchCmd::Learner { threads, seconds, kernel, compare_kernels, .. } } => {
+            print_json(&cmd_bench_learner::run(threads, seconds, kernel.as_deref(), compare_kernels)?)
+        }
+        Command::Bench { what: BenchCmd::Train { config, steps, repeats, .. } } => {
+            print_json(&cmd_bench_train::run(&config, steps, repeats)?)
         }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {

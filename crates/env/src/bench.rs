@@ -10,46 +10,66 @@ use serde::Serialize;
 use crate::vec_env::VecStep;
 use crate::{EnvConfig, EnvError, HexapodEnv, VecEnv};
 
-/// Benchmark results (per second of wall-clock time).
+/// Median and range of the interleaved repeats of one figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spread {
+    /// Median.
+    pub median: f64,
+    /// Smallest.
+    pub min: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+impl Spread {
+    /// Of at least one value.
+    pub fn of(v: &[f64]) -> Self {
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        Self { median: s[s.len() / 2], min: s[0], max: s[s.len() - 1] }
+    }
+}
+
+/// Benchmark results (per second of wall-clock time). Every figure is measured in each of
+/// [`REPEATS`] rounds, one round running all the measurements back to back, so that a
+/// neighbouring process slows every figure of a round alike; ratios are formed within a
+/// round, then summarised.
 #[derive(Debug, Clone, Serialize)]
 pub struct SimBench {
     /// Control steps measured per run.
     pub steps: usize,
     /// Physics steps per control step.
     pub frame_skip: usize,
+    /// Rounds.
+    pub repeats: usize,
     /// Environment steps/s, one env on one thread.
-    pub env_steps_per_s_1t: f64,
-    /// Environment steps/s, two envs on two threads: the best of [`SCALING_REPEATS`] runs.
-    pub env_steps_per_s_2t: f64,
-    /// Environment steps/s, two envs on one thread (the same work as the 2-thread run): the best
-    /// of [`SCALING_REPEATS`] runs.
-    pub env_steps_per_s_2envs_1t: f64,
+    pub env_steps_per_s_1t: Spread,
+    /// Environment steps/s, two envs on two threads.
+    pub env_steps_per_s_2t: Spread,
+    /// Environment steps/s, two envs on one thread (the same work as the 2-thread run).
+    pub env_steps_per_s_2envs_1t: Spread,
     /// Environment steps/s, two envs each stepped by its own thread with no per-step hand-over
-    /// (what the machine gives two threads; a batched step also waits for the slower env): the
-    /// best of [`SCALING_REPEATS`] runs.
-    pub env_steps_per_s_2t_free: f64,
-    /// The vector env's 2-thread throughput over the free-running one, best over best.
-    pub sync_efficiency_2t: f64,
+    /// (what the machine gives two threads; a batched step also waits for the slower env).
+    pub env_steps_per_s_2t_free: Spread,
+    /// The vector env's 2-thread throughput over the free-running one, per round.
+    pub sync_efficiency_2t: Spread,
     /// Bare `mj_step` physics steps/s on the same scene, one thread.
-    pub bare_physics_steps_per_s_1t: f64,
-    /// Physics steps/s inside the env, one thread.
-    pub env_physics_steps_per_s_1t: f64,
-    /// Env time over bare-loop time for the same physics steps (1 thread); 1.0 = no overhead.
-    pub overhead_ratio: f64,
-    /// 2-thread over 1-thread throughput of the same 2-env batch, best over best.
-    pub scaling_2t: f64,
-    /// The same ratio for each of the [`SCALING_REPEATS`] back-to-back pairs of runs.
-    pub scaling_2t_runs: Vec<f64>,
+    pub bare_physics_steps_per_s_1t: Spread,
+    /// Env time over bare-loop time for the same physics steps (1 thread), per round;
+    /// 1.0 = no overhead.
+    pub overhead_ratio: Spread,
+    /// 2-thread over 1-thread throughput of the same 2-env batch, per round.
+    pub scaling_2t: Spread,
     /// Rewriting the height field in place [ms] (an episode's terrain swap).
     pub hfield_swap_ms: f64,
     /// Generating a new terrain [ms].
     pub terrain_generate_ms: f64,
 }
 
-/// Triples of (2 envs on 1 thread, 2 envs on 2 threads, 2 free-running threads) runs. On a shared 2-core VM a single pair
-/// varied 1.5–2.0× between runs minutes apart; interference only ever slows a run, so the best
-/// of several estimates the machine's own speed (as `timeit` takes the minimum).
-pub const SCALING_REPEATS: usize = 5;
+/// Rounds of every measurement. On a shared 2-core VM single runs of the env/bare ratio gave
+/// 1.09–1.44 and of the 2-thread scaling 1.17–1.48; the median of interleaved rounds with its
+/// range tells a regression from a neighbour.
+pub const REPEATS: usize = 5;
 
 fn gait_actions(env: &HexapodEnv, steps: usize) -> Result<Vec<[f32; 18]>, EnvError> {
     let gait = TripodGait::new(RobotSpec::jethexa(), TripodParams::default());
@@ -101,21 +121,20 @@ fn time_free(cfg: &EnvConfig, acts: &[[f32; 18]]) -> Result<f64, EnvError> {
     Ok((2 * acts.len()) as f64 / secs)
 }
 
-/// Run the benchmark for `steps` control steps per measurement.
-pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
-    // Long episodes so that no reset (terrain generation) falls inside a timed loop.
-    let cfg = EnvConfig { episode_seconds: 3600.0, ..EnvConfig::default() };
-    let mut env = HexapodEnv::new(cfg.clone())?;
+/// One env on one thread through `acts`, and the bare `mj_step` loop with the same targets:
+/// (env seconds, bare seconds).
+fn time_env_and_bare(
+    env: &mut HexapodEnv,
+    acts: &[[f32; 18]],
+    frame_skip: usize,
+) -> Result<(f64, f64), EnvError> {
     env.reset(1)?;
-    let acts = gait_actions(&env, steps)?;
-    let frame_skip = (env.dt() / env.sim_mut().timestep()).round() as usize;
     let mut obs = vec![0.0; env.obs_dim()];
     let t0 = Instant::now();
-    for a in &acts {
+    for a in acts {
         env.step_into(a, &mut obs)?;
     }
     let env_s = t0.elapsed().as_secs_f64();
-
     env.reset(1)?;
     let targets: Vec<[f64; 18]> =
         acts.iter().map(|a| env.action_map().targets(a)).collect::<Result<_, _>>()?;
@@ -125,7 +144,17 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
         sim.set_targets(q);
         sim.step_n(frame_skip);
     }
-    let bare_s = t0.elapsed().as_secs_f64();
+    Ok((env_s, t0.elapsed().as_secs_f64()))
+}
+
+/// Run the benchmark for `steps` control steps per measurement, [`REPEATS`] rounds.
+pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
+    // Long episodes so that no reset (terrain generation) falls inside a timed loop.
+    let cfg = EnvConfig { episode_seconds: 3600.0, ..EnvConfig::default() };
+    let mut env = HexapodEnv::new(cfg.clone())?;
+    env.reset(1)?;
+    let acts = gait_actions(&env, steps)?;
+    let frame_skip = (env.dt() / env.sim_mut().timestep()).round() as usize;
 
     let hf = env.terrain().heightmap.to_mujoco_hfield_in_range(-0.4, 0.8, 0.1)?;
     let t0 = Instant::now();
@@ -136,27 +165,35 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
     spec.generate(7)?;
     let terrain_generate_ms = t0.elapsed().as_secs_f64() * 1e3;
 
-    let mut runs = Vec::with_capacity(SCALING_REPEATS);
-    for _ in 0..SCALING_REPEATS {
-        runs.push((time_vec(&cfg, 2, 1, &acts)?, time_vec(&cfg, 2, 2, &acts)?, time_free(&cfg, &acts)?));
+    let mut r: [Vec<f64>; 8] = Default::default();
+    for _ in 0..REPEATS {
+        let (env_s, bare_s) = time_env_and_bare(&mut env, &acts, frame_skip)?;
+        let (one, two, free) =
+            (time_vec(&cfg, 2, 1, &acts)?, time_vec(&cfg, 2, 2, &acts)?, time_free(&cfg, &acts)?);
+        let round = [
+            steps as f64 / env_s,
+            (steps * frame_skip) as f64 / bare_s,
+            env_s / bare_s,
+            one,
+            two,
+            free,
+            two / one,
+            two / free,
+        ];
+        r.iter_mut().zip(round).for_each(|(v, x)| v.push(x));
     }
-    let two_1t = runs.iter().map(|r| r.0).fold(0.0, f64::max);
-    let two_2t = runs.iter().map(|r| r.1).fold(0.0, f64::max);
-    let free_2t = runs.iter().map(|r| r.2).fold(0.0, f64::max);
-    let phys = (steps * frame_skip) as f64;
     Ok(SimBench {
         steps,
         frame_skip,
-        env_steps_per_s_1t: steps as f64 / env_s,
-        env_steps_per_s_2t: two_2t,
-        env_steps_per_s_2envs_1t: two_1t,
-        env_steps_per_s_2t_free: free_2t,
-        sync_efficiency_2t: two_2t / free_2t,
-        bare_physics_steps_per_s_1t: phys / bare_s,
-        env_physics_steps_per_s_1t: phys / env_s,
-        overhead_ratio: env_s / bare_s,
-        scaling_2t: two_2t / two_1t,
-        scaling_2t_runs: runs.iter().map(|r| r.1 / r.0).collect(),
+        repeats: REPEATS,
+        env_steps_per_s_1t: Spread::of(&r[0]),
+        bare_physics_steps_per_s_1t: Spread::of(&r[1]),
+        overhead_ratio: Spread::of(&r[2]),
+        env_steps_per_s_2envs_1t: Spread::of(&r[3]),
+        env_steps_per_s_2t: Spread::of(&r[4]),
+        env_steps_per_s_2t_free: Spread::of(&r[5]),
+        scaling_2t: Spread::of(&r[6]),
+        sync_efficiency_2t: Spread::of(&r[7]),
         hfield_swap_ms,
         terrain_generate_ms,
     })

@@ -4,6 +4,7 @@
 
 pub mod adapter;
 pub mod artifacts;
+pub mod bench;
 pub mod config;
 pub mod driver;
 pub mod evaluate;

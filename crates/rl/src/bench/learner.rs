@@ -152,8 +152,24 @@ fn window(sac: &mut Sac, b: &[Batch], step0: usize, window_s: f64, clock: Clock)
     ((clock.now(origin) - c0) / k as f64, origin.elapsed().as_secs_f64() / k as f64, k)
 }
 
-/// Runs the benchmark for about `seconds` of timed updates on `threads` threads.
-pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlError> {
+/// Update rates of one measurement.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct UpdateRate {
+    /// Gradient steps/s, wall clock (median over 0.25 s windows).
+    pub wall: f64,
+    /// Gradient steps/s on `clock`.
+    pub on_clock: f64,
+    /// The clock of `on_clock`.
+    pub clock: Clock,
+    /// Timed updates.
+    pub steps: usize,
+    /// Updates per second of process CPU time divided by the threads.
+    pub cpu: Option<f64>,
+}
+
+/// Times the paper-network update for about `seconds` on `threads` threads (after 4 warm-up
+/// updates); returns the rates and the products one update executes.
+fn measure(threads: usize, seconds: f64) -> Result<(UpdateRate, Vec<GemmShape>, Sac), RlError> {
     let mut sac = paper_sac(threads)?;
     let b = batches();
     for x in &b {
@@ -171,8 +187,26 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         wall.push(w);
     }
     let cpu = process_cpu_seconds().zip(cpu0).map(|(c1, c0)| c1 - c0).filter(|c| *c > 0.0);
-    let cpu_rate = cpu.map(|c| steps as f64 / (c / threads.max(1) as f64));
-    let (per_step, per_step_wall) = (median(&mut on_clock), median(&mut wall));
+    let cpu = cpu.map(|c| steps as f64 / (c / threads.max(1) as f64));
+    let rate = UpdateRate {
+        wall: 1.0 / median(&mut wall),
+        on_clock: 1.0 / median(&mut on_clock),
+        clock,
+        steps,
+        cpu,
+    };
+    Ok((rate, shapes, sac))
+}
+
+/// The update rate alone (no floor), for side-by-side scripts.
+pub fn update_rate(threads: usize, seconds: f64) -> Result<UpdateRate, RlError> {
+    Ok(measure(threads, seconds)?.0)
+}
+
+/// Runs the benchmark for about `seconds` of timed updates on `threads` threads.
+pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlError> {
+    let (rate, shapes, sac) = measure(threads, seconds)?;
+    let (clock, per_step) = (rate.clock, 1.0 / rate.on_clock);
     let floor = machine_floor(&shapes, threads, clock, (seconds / 3.0).max(0.2))?;
     let pool = Threads::new(threads)?;
     let cube = [GemmShape { kind: hexapod_nn::gemm::GemmKind::Nt, m: 256, n: 256, k: 256 }];
@@ -186,8 +220,8 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         threads: pool.count(),
         batch: 256,
         clock,
-        grad_steps_per_s: 1.0 / per_step_wall,
-        clock_grad_steps_per_s: 1.0 / per_step,
+        grad_steps_per_s: rate.wall,
+        clock_grad_steps_per_s: rate.on_clock,
         gflops: flop / per_step / 1e9,
         floor_fraction: floor.pass_s / per_step,
         floor_grad_steps_per_s: 1.0 / floor.pass_s,
@@ -195,8 +229,8 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         mflop_per_step: flop / 1e6,
         nominal_mflop_per_step: (8.0 * ma + 28.0 * mc) * 256.0 / 1e6,
         sgemm_256_gflops: cube[0].flop() / cube_t / 1e9,
-        steps,
-        cpu_grad_steps_per_s: cpu_rate,
+        steps: rate.steps,
+        cpu_grad_steps_per_s: rate.cpu,
     })
 }
 
