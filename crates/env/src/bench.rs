@@ -198,3 +198,15 @@ pub fn bench_sim(steps: usize) -> Result<SimBench, EnvError> {
         terrain_generate_ms,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Spread;
+
+    #[test]
+    fn spread_is_median_and_range_of_any_order() {
+        let s = Spread::of(&[3.0, 1.0, 2.0, 5.0, 4.0]);
+        assert_eq!(s, Spread { median: 3.0, min: 1.0, max: 5.0 });
+        assert_eq!(Spread::of(&[7.0]), Spread { median: 7.0, min: 7.0, max: 7.0 });
+    }
+}
