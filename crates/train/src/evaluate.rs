@@ -2,7 +2,7 @@
 //! scripted tripod gait alike, scored with the evaluator's metrics.
 
 use hexapod_env::vec_env::episode_seed;
-use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
+use hexapod_env::{EnvConfig, HexapodEnv, StepInfo, TaskKind};
 use hexapod_eval::{episode_metrics, EvalFile, MetricParams, Obstacle, Task, Trace, TraceRow};
 use hexapod_rl::Policy;
 use hexapod_sim::gait::{TripodGait, TripodParams};
@@ -117,6 +117,20 @@ pub struct Episode {
     pub ret: f64,
 }
 
+/// The evaluator's row of one step's measurements.
+pub fn trace_row(i: &StepInfo) -> TraceRow {
+    TraceRow {
+        t: i.t,
+        pos: i.pos,
+        rpy: i.rpy,
+        speed: i.forward_speed,
+        vert_acc: i.vert_acc,
+        feet_xy: i.feet_xy,
+        ground_z: i.ground_z,
+        joints: i.joints,
+    }
+}
+
 /// Run one episode from `seed` with `ctrl`.
 pub fn run_episode(
     env: &mut HexapodEnv,
@@ -131,18 +145,8 @@ pub fn run_episode(
     let fell = loop {
         ctrl.act(env, &obs, t, &mut act)?;
         let s = env.step(&act)?;
-        let i = &s.info;
-        t = i.t;
-        rows.push(TraceRow {
-            t: i.t,
-            pos: i.pos,
-            rpy: i.rpy,
-            speed: i.forward_speed,
-            vert_acc: i.vert_acc,
-            feet_xy: i.feet_xy,
-            ground_z: i.ground_z,
-            joints: i.joints,
-        });
+        t = s.info.t;
+        rows.push(trace_row(&s.info));
         ret += s.reward;
         obs = s.obs;
         if s.terminated || s.truncated {
