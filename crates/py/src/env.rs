@@ -61,7 +61,7 @@ impl PyEnv {
             dt: env.dt(),
             max_steps: env.max_steps(),
             config_json: config::env_config_json(env.config()),
-            bounds: bounds::bounds(l),
+            bounds: bounds::bounds(&env),
             layout,
             state: Mutex::new(State { env, recorder: Recorder::default() }),
         })

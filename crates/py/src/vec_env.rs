@@ -51,7 +51,7 @@ impl PyVecEnv {
             dt: first.dt(),
             max_steps: first.max_steps(),
             config_json: config::env_config_json(first.config()),
-            bounds: bounds::bounds(first.layout()),
+            bounds: bounds::bounds(first),
             state: Mutex::new(State {
                 envs,
                 out: VecStep::default(),
