@@ -33,8 +33,14 @@ def test_reset_with_a_seed_replays_the_episode():
     hexapod.HexapodEnv("walk").reset(seed=3)  # another env in between changes nothing
     same(first, rollout(env, 7, actions))
     same(first, rollout(hexapod.HexapodEnv("avoid-pit"), 7, actions))
-    other, _ = env.reset(seed=8)
-    assert not np.array_equal(first[0], other)
+
+
+def test_another_seed_is_another_terrain():
+    # The spawn area is level on every terrain, so the robot walks (the gait prior, zero
+    # residual) until the ground under it differs.
+    env = hexapod.HexapodEnv("walk", **{"gait_prior.enabled": True})
+    heights = [[s[4]["ground_z"] for s in rollout(env, seed, np.zeros((150, 18), np.float32))[1:]] for seed in (7, 8)]
+    assert heights[0] != heights[1]
 
 
 def test_seedless_resets_follow_the_first_seed():

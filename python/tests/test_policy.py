@@ -14,14 +14,22 @@ import hexapod
 POLICIES = ["walk", "avoid-pit", "avoid-slope"]
 
 
+def assert_contains(config, table, path=""):
+    for key, value in table.items():
+        if isinstance(value, dict):
+            assert_contains(config[key], value, f"{path}{key}.")
+        else:
+            assert config[key] == value, f"{path}{key}"
+
+
 @pytest.mark.parametrize("task", POLICIES)
 def test_make_env_is_the_training_env(root, task):
     policy = hexapod.Policy.load(root / "policies" / task)
     with open(root / "policies" / task / "train_config.toml", "rb") as f:
         trained = tomllib.load(f)["env"]
     env = policy.make_env()
-    for key, value in trained.items():
-        assert env.config[key] == value, key
+    # Every key the run wrote has its value; keys added to the config since keep their defaults.
+    assert_contains(env.config, trained)
     assert env.observation_space.shape == (policy.obs_dim,)
 
 

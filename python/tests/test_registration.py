@@ -26,7 +26,8 @@ def test_spaces_are_float32_boxes_with_the_real_bounds():
     assert np.all(obs_space.low[q] == -1) and np.all(obs_space.high[q] == 1)
     a = env.layout["prev_action"]
     assert np.all(obs_space.low[a] == -1) and np.all(obs_space.high[a] == 1)
-    assert np.all(np.isinf(obs_space.high[env.layout["joint_vel"]]))
+    assert np.all(np.isfinite(obs_space.low)) and np.all(np.isfinite(obs_space.high))
+    assert np.all(obs_space.high[env.layout["joint_vel"]] == np.float32(100.0 * 0.1))  # 100 rad/s, scaled
     assert obs_space.shape == (46 + 18,)
 
 
@@ -36,3 +37,16 @@ def test_the_native_vector_env_is_the_vector_entry_point():
     assert envs.config["task"] == "avoid-pit"
     assert envs.metadata["autoreset_mode"] == gym.vector.AutoresetMode.SAME_STEP
     envs.close()
+
+
+def test_random_actions_stay_inside_the_observation_bounds():
+    for task in hexapod.TASKS:
+        env = hexapod.HexapodEnv(task)
+        env.action_space.seed(0)
+        for seed in range(3):
+            obs, _ = env.reset(seed=seed)
+            for _ in range(200):
+                assert obs in env.observation_space
+                obs, _, terminated, truncated, _ = env.step(env.action_space.sample())
+                if terminated or truncated:
+                    break
