@@ -27,7 +27,8 @@ def _missing_mujoco(error: ImportError) -> ImportError:
     if spec is not None and spec.origin:
         # The extension records the library's directory (its rpath) in its dynamic strings.
         with open(spec.origin, "rb") as f:
-            found = re.search(rb"(/[^\x00:]*third_party/mujoco/lib)", f.read())
+            # An absolute entry starts right after a separator; `$ORIGIN/..` ones are relative.
+            found = re.search(rb"(?<=[\x00:])(/[^\x00:]*third_party/mujoco/lib)", f.read())
         if found:
             where = f"`{found.group(1).decode()}`"
     return ImportError(
