@@ -130,7 +130,7 @@ pub struct Episode {
     pub ret: f64,
 }
 
-/// The trace row of one step.
+/// The evaluator's row of one step's measurements.
 pub fn trace_row(i: &StepInfo) -> TraceRow {
     TraceRow {
         t: i.t,
