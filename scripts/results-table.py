@@ -36,11 +36,12 @@ def main(root):
           "pitch std [rad] | vertical std [mm] | falls | pit entries | hill climbed | passed | success |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     controls = pathlib.Path(root).parent / "controls"
-    for task in ["walk", "avoid-pit", "avoid-slope"]:
+    for task in ["walk", "avoid-pit", "avoid-slope", "mixed"]:
         rows = [(pathlib.Path(root) / f"{task}_{c}" / "eval.json", n) for c, n in
-                [("policy", "SAC (shipped)"), ("tripod", "tripod gait (fast)"),
+                [("blind", "**SAC blind, one policy (shipped)**"),
+                 ("policy", "SAC per task (shipped)"), ("tripod", "tripod gait (fast)"),
                  ("reflex", "pit reflex (scripted, brisk steps)")]]
-        rows.insert(1, (controls / f"{task}_policy_on_walk" / "eval.json", "SAC (shipped), no obstacle (control)"))
+        rows.insert(2, (controls / f"{task}_policy_on_walk" / "eval.json", "SAC per task, no obstacle (control)"))
         for f, name in rows:
             if not f.is_file():
                 continue
@@ -51,6 +52,8 @@ def main(root):
                   f"{cell(s, 'lateral_deviation_max_m')} | {onset} | {cell(s, 'roll_std_rad')} | {cell(s, 'pitch_std_rad')} | "
                   f"{cell(s, 'vertical_std_mm', 2)} | {count(s, 'falls')} | {count(s, 'pit_entries')} | "
                   f"{count(s, 'hill_climbed')} | {count(s, 'passed_obstacle')} | {count(s, 'success')} |")
+        if task not in PAPER:
+            continue
         p = PAPER[task]
         print(f"| {task} | **paper** | — | {p['speed']} | ≈ 0.4 | {p['lat']} | {p['onset']} | {p['roll']} | {p['pitch']} | "
               f"{p['vert']} | 0 | {'0' if task == 'avoid-pit' else '—'} | {'0' if task == 'avoid-slope' else '—'} | — | — |")

@@ -10,12 +10,12 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def root() -> Path:
     return ROOT
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def hexapod_bin() -> Path:
     """The release binary (scripts/test-python.sh builds it and sets HEXAPOD_BIN)."""
     path = Path(os.environ.get("HEXAPOD_BIN", ROOT / "target" / "release" / "hexapod"))

@@ -1,8 +1,8 @@
-//! `hexapod demo`: the first thing a new user runs. Evaluates the shipped policies
-//! (`policies/<task>/`) and two scripted baselines (the open-loop tripod gait, and the same gait
-//! steered by the blind pit reflex) on the three tasks, on held-out terrain
-//! seeds, and writes the report with the shipped training curves (`policies/curves/`). Each avoid
-//! policy is also run on obstacle-free perlin ground (`<out>/controls/`), the check that its
+//! `hexapod demo`: the first thing a new user runs. Evaluates the shipped policies (the one
+//! policy for every terrain, `policies/blind/`, first; then `policies/<task>/`) and two scripted
+//! baselines (the open-loop tripod gait, and the same gait steered by the blind pit reflex) on
+//! every task, on held-out terrain seeds, and writes the report with the shipped training curves
+//! (`policies/curves/`). Each avoid policy is also run on obstacle-free perlin ground (`<out>/controls/`), the check that its
 //! detour answers the obstacle. Each task with a shipped policy also gets a 3-D replay of its first
 //! episode, the policy against the tripod gait on the same terrain (`<out>/replay/<task>.html`),
 //! and a strip of frames of the policy (`<out>/fig16_strip_<task>.png`), linked from the report.
@@ -20,6 +20,12 @@ use crate::{cmd_replay, cmd_report};
 
 /// Frames in each task's strip.
 const STRIP_FRAMES: usize = 5;
+
+/// Every task, in the report's order.
+const TASKS: [&str; 4] = ["walk", "avoid-pit", "avoid-slope", "mixed"];
+
+/// The folder (under the policies folder) of the one policy for every task.
+const BLIND: &str = "blind";
 
 /// Demo settings.
 pub struct DemoArgs {
@@ -51,10 +57,11 @@ fn eval_into(dir: &Path, a: EvalArgs, label: &str) -> Result<()> {
     Ok(())
 }
 
-/// The replay of `task` from its policy and tripod eval folders under `evals`, written under `out`.
-fn write_replay(evals: &Path, out: &Path, task: &str) -> Result<ReplayLink> {
+/// The replay of `task` from its `{task}_{kind}` and tripod eval folders under `evals`, written
+/// under `out`.
+fn write_replay(evals: &Path, out: &Path, task: &str, kind: &str) -> Result<ReplayLink> {
     let runs = [
-        cmd_replay::read_eval_run(&evals.join(format!("{task}_policy")))?,
+        cmd_replay::read_eval_run(&evals.join(format!("{task}_{kind}")))?,
         cmd_replay::read_eval_run(&evals.join(format!("{task}_tripod")))?,
     ];
     let model = cmd_replay::exported_model()?;
@@ -78,7 +85,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
     std::fs::create_dir_all(&runs).with_context(|| format!("cannot create `{}`", runs.display()))?;
     let mut inputs = vec![runs.clone()];
     let mut replays = Vec::new();
-    for task in ["walk", "avoid-pit", "avoid-slope"] {
+    for task in TASKS {
         let base = EvalArgs {
             policy: None,
             task: task.into(),
@@ -91,6 +98,11 @@ pub fn run(d: DemoArgs) -> Result<()> {
             out_dir: None,
             perturb: Default::default(),
         };
+        let blind_dir = d.policies.join(BLIND);
+        if cmd_eval::policy_file(&blind_dir).is_ok() {
+            let a = EvalArgs { policy: Some(blind_dir), controller: "policy".into(), ..base.clone() };
+            eval_into(&runs.join(format!("{task}_blind")), a, &format!("blind policy on {task}"))?;
+        }
         let policy_dir = d.policies.join(task);
         if cmd_eval::policy_file(&policy_dir).is_ok() {
             let a = EvalArgs { policy: Some(policy_dir), controller: "policy".into(), ..base.clone() };
@@ -108,8 +120,12 @@ pub fn run(d: DemoArgs) -> Result<()> {
         let reflex = EvalArgs { controller: "reflex".into(), ..base.clone() };
         eval_into(&runs.join(format!("{task}_tripod")), base, &format!("tripod on {task}"))?;
         eval_into(&runs.join(format!("{task}_reflex")), reflex, &format!("pit reflex on {task}"))?;
-        if runs.join(format!("{task}_policy")).is_dir() {
-            replays.push(write_replay(&runs, &d.out, task)?);
+        // The replay shows the one policy for every task where it ships, else the task's own.
+        for kind in ["blind", "policy"] {
+            if runs.join(format!("{task}_{kind}")).is_dir() {
+                replays.push(write_replay(&runs, &d.out, task, kind)?);
+                break;
+            }
         }
     }
     let curves = d.policies.join("curves");

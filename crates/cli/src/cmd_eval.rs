@@ -144,7 +144,12 @@ pub fn with_controller<T>(
             } else {
                 EnvConfig { task, terrain: None, episode_seconds: None, randomize, ..trained }
             };
-            let name = policy.meta.algo.clone();
+            // A memory (history-window) actor is another kind of controller than the memoryless
+            // per-task ones: its own name keeps the two apart in reports and figures.
+            let name = match policy.meta.history {
+                Some(_) => format!("{}-history", policy.meta.algo),
+                None => policy.meta.algo.clone(),
+            };
             let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
             Ok((out, Some(dir.display().to_string())))
         }
