@@ -67,13 +67,14 @@ pub enum CheckpointError {
     /// checksum entry damaged).
     #[error("no checksum (metadata entry `{CHECKSUM_KEY}`): refusing an unverifiable file; if it is known to be intact (written before checksums existed), add one with `hexapod policy seal FILE`")]
     Unsealed,
-    /// Any of the above, with the file it concerns.
-    #[error("{path}: {source}")]
+    /// Any of the above, with the file it concerns. The cause is part of this message and is
+    /// deliberately not an error `source`, so that a printed error chain names it once.
+    #[error("{path}: {inner}")]
     File {
         /// File.
         path: PathBuf,
         /// Cause.
-        source: Box<CheckpointError>,
+        inner: Box<CheckpointError>,
     },
 }
 
@@ -82,14 +83,14 @@ impl CheckpointError {
     pub fn in_file(self, path: &Path) -> Self {
         match self {
             Self::Io { .. } | Self::File { .. } => self,
-            e => Self::File { path: path.to_path_buf(), source: Box::new(e) },
+            e => Self::File { path: path.to_path_buf(), inner: Box::new(e) },
         }
     }
 
     /// The error without the file it concerns.
     pub fn cause(&self) -> &Self {
         match self {
-            Self::File { source, .. } => source.cause(),
+            Self::File { inner, .. } => inner.cause(),
             e => e,
         }
     }

@@ -76,6 +76,14 @@ fn an_unsealed_policy_is_refused_and_sealing_keeps_every_tensor_byte() {
     let err = ExportedPolicy::load(&path).expect_err("unsealed");
     assert!(matches!(err.cause(), CheckpointError::Unsealed), "{err}");
     assert!(err.to_string().contains("hexapod policy seal"), "{err}");
+    // The whole chain, as a binary prints it, names the cause once.
+    let mut chain = err.to_string();
+    let mut src = std::error::Error::source(&err);
+    while let Some(e) = src {
+        chain.push_str(&format!(": {e}"));
+        src = e.source();
+    }
+    assert_eq!(chain.matches("no checksum").count(), 1, "{chain}");
 
     let unsealed = std::fs::read(&path).expect("read");
     let before: Vec<_> = TensorReader::new(&unsealed)
