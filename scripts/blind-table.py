@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""The blind-policy comparison table: every controller on every task, from `hexapod eval --json` files.
+
+    python3 scripts/blind-table.py LABEL=DIR [LABEL=DIR ...]
+
+Each DIR holds `<task>.json` for some of walk, avoid-pit, avoid-slope, mixed (as scripts/eval-tasks.sh
+writes them). Columns: episodes; walk straight (0.4 ± 0.05 m/s, lateral ≤ 0.25 m, no fall); falls; pit
+entries and hill climbs (episodes with any); obstacles passed (every obstacle on `mixed`); clean (passed,
+no fall, no entry, no climb); forward speed (mean ± std over episodes); evasion onset before the
+obstacle's near edge (mean ± std over the episodes that evade; per obstacle on `mixed`); roll, pitch and
+vertical std (means)."""
+import json
+import pathlib
+import statistics
+import sys
+
+TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
+
+
+def ms(xs, digits):
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return "—"
+    sd = f" ± {statistics.stdev(xs):.{digits}f}" if len(xs) > 1 else ""
+    return f"{statistics.mean(xs):.{digits}f}{sd}"
+
+
+def edge_distance(d, k, e):
+    """Onset before the near edge [m] of episode k's obstacle (single-obstacle tasks)."""
+    obs = d.get("obstacles") or []
+    if k >= len(obs) or e["evasion_onset_m"] is None:
+        return None
+    o = obs[k]
+    r = o.get("rim_radius", o.get("base_radius"))
+    return None if r is None else (o["centre"][0] - r) - e["evasion_onset_m"]
+
+
+def onsets(d, task):
+    eps = d["episodes"]
+    if task == "mixed":
+        return [o["onset_before_edge_m"] for e in eps for o in e.get("course", [])]
+    if task == "walk":
+        return []
+    return [edge_distance(d, k, e) for k, e in enumerate(eps)]
+
+
+def row(label, task, d):
+    e = d["episodes"]
+    n = len(e)
+    straight = sum(1 for x in e if abs(x["mean_speed_mps"] - 0.4) <= 0.05
+                   and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"])
+    falls = sum(1 for x in e if x["falls"])
+    entries = sum(1 for x in e if int(x["pit_entries"]) > 0)
+    climbs = sum(1 for x in e if x["hill_climbed"])
+    passed = sum(1 for x in e if x["passed_obstacle"])
+    clean = sum(1 for x in e if x["passed_obstacle"] and not x["falls"] and not int(x["pit_entries"])
+                and not x["hill_climbed"])
+    obstacle = task != "walk"
+    cells = [task, label, str(n), f"{straight}/{n}" if task == "walk" else "—", f"{falls}/{n}",
+             f"{entries}/{n}", f"{climbs}/{n}", f"{passed}/{n}" if obstacle else "—",
+             f"{clean}/{n}" if obstacle else "—", ms([x["mean_speed_mps"] for x in e], 3),
+             ms(onsets(d, task), 2) if obstacle else "—",
+             f"{statistics.mean(x['roll_std_rad'] for x in e):.3f}",
+             f"{statistics.mean(x['pitch_std_rad'] for x in e):.3f}",
+             f"{statistics.mean(x['vertical_std_mm'] for x in e):.2f}"]
+    return "| " + " | ".join(cells) + " |"
+
+
+def main(args):
+    runs = []
+    for a in args:
+        label, _, path = a.partition("=")
+        if not path:
+            sys.exit(f"argument {a!r}: want LABEL=DIR")
+        runs.append((label, pathlib.Path(path)))
+    print("| task | controller | episodes | walk straight | falls | pit entries | hill climbs | passed | clean | "
+          "speed [m/s] | onset before edge [m] | roll std [rad] | pitch std [rad] | vertical std [mm] |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for task in TASKS:
+        for label, path in runs:
+            f = path / f"{task}.json"
+            if f.is_file():
+                print(row(label, task, json.loads(f.read_text())))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
