@@ -160,7 +160,8 @@ enum Command {
         #[arg(long, default_value = "report")]
         out: PathBuf,
     },
-    /// Export a policy's actor for a robot: --format onnx (input `obs`, output `action`).
+    /// Export a policy's actor for a robot: --format onnx (input `obs`, output `action`; a
+    /// history policy adds the memory pair `history` → `history_out`).
     Export {
         /// Policy folder (policies/<task>/) or policy file.
         #[arg(long)]

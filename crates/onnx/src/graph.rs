@@ -1,17 +1,8 @@
-//! The actor of an [`ExportedPolicy`] as a graph of ONNX operators.
-//!
-//! `obs` → [normalise: Cast f64, Sub mean, Div √(var + 1e-8), Cast f32, Clip ±clip — the same
-//! f64 arithmetic as `RunningNorm::apply`] → per branch `Gather(axis 1)` of its columns →
-//! `Gemm(transB = 1)` + `Relu` per hidden layer → `Concat(axis 1)` → trunk → head → `action`.
-//! The SAC head keeps only the μ rows of the last layer (the action is `tanh μ`; the log-std
-//! rows do not reach it).
+//! The graph type of an exported actor (operators, constants, inputs, outputs) and the
+//! builders the actor's parts share: constants, index gathers, dense layers, activations.
 
-use crate::model::{DOUBLE, FLOAT, INPUT_NAME, OUTPUT_NAME};
 use hexapod_nn::mlp::Mlp;
-use hexapod_nn::network::Arch;
 use hexapod_nn::Activation;
-use hexapod_rl::export::PolicyHead;
-use hexapod_rl::ExportedPolicy;
 use std::path::PathBuf;
 
 /// Export failure.
@@ -57,6 +48,8 @@ pub struct Initializer {
 pub enum Attr {
     /// `int` attribute.
     Int(i64),
+    /// `ints` attribute (a list, e.g. `Conv`'s `strides`, `Transpose`'s `perm`).
+    Ints(Vec<i64>),
 }
 
 /// One operator.
@@ -87,25 +80,55 @@ pub struct Graph {
 }
 
 impl Graph {
-    fn constant(&mut self, name: String, dims: Vec<i64>, data: TensorData) -> String {
+    /// Adds a constant; returns its name.
+    pub(crate) fn constant(&mut self, name: String, dims: Vec<i64>, data: TensorData) -> String {
         self.initializers.push(Initializer { name: name.clone(), dims, data });
         name
     }
 
-    fn node(&mut self, op: &'static str, inputs: Vec<String>, attrs: Vec<(&'static str, Attr)>) -> String {
+    /// An `int64` index vector constant.
+    pub(crate) fn indices(&mut self, name: String, idx: Vec<i64>) -> String {
+        self.constant(name, vec![idx.len() as i64], TensorData::I64(idx))
+    }
+
+    /// Appends an operator with one fresh output value; returns the value's name.
+    pub(crate) fn node(
+        &mut self,
+        op: &'static str,
+        inputs: Vec<String>,
+        attrs: Vec<(&'static str, Attr)>,
+    ) -> String {
         let out = format!("v{}", self.nodes.len());
         self.nodes.push(Node { op, inputs, outputs: vec![out.clone()], attrs });
         out
     }
 
-    fn clip(&mut self, x: String, lo: f32, hi: f32, tag: &str) -> String {
+    /// `Gather(axis 1)` of the columns `idx` of `x`.
+    pub(crate) fn gather_cols(&mut self, x: String, idx: Vec<i64>, name: String) -> String {
+        let idx = self.indices(name, idx);
+        self.node("Gather", vec![x, idx], vec![("axis", Attr::Int(1))])
+    }
+
+    /// Appends `Identity` from `x` to the graph output `name`.
+    pub(crate) fn output(&mut self, x: String, name: &str) {
+        self.nodes.push(Node { op: "Identity", inputs: vec![x], outputs: vec![name.into()], attrs: vec![] });
+    }
+
+    pub(crate) fn clip(&mut self, x: String, lo: f32, hi: f32, tag: &str) -> String {
         let lo = self.constant(format!("{tag}.lo"), vec![], TensorData::F32(vec![lo]));
         let hi = self.constant(format!("{tag}.hi"), vec![], TensorData::F32(vec![hi]));
         self.node("Clip", vec![x, lo, hi], vec![])
     }
 
     /// `Gemm` + activation per layer; `rows` keeps only the first rows of the last layer.
-    fn mlp(&mut self, mut x: String, mlp: &Mlp, params: &[f32], tag: &str, rows: Option<usize>) -> String {
+    pub(crate) fn mlp(
+        &mut self,
+        mut x: String,
+        mlp: &Mlp,
+        params: &[f32],
+        tag: &str,
+        rows: Option<usize>,
+    ) -> String {
         let n = mlp.layers().len();
         for (l, layer) in mlp.layers().iter().enumerate() {
             let out = if l + 1 == n { rows.unwrap_or(layer.out) } else { layer.out };
@@ -118,60 +141,17 @@ impl Graph {
             );
             let b = self.constant(format!("{tag}.l{l}.bias"), vec![out as i64], TensorData::F32(b));
             x = self.node("Gemm", vec![x, w, b], vec![("transB", Attr::Int(1))]);
-            x = match layer.act {
-                Activation::Identity => x,
-                Activation::Relu => self.node("Relu", vec![x], vec![]),
-                Activation::Tanh => self.node("Tanh", vec![x], vec![]),
-            };
+            x = self.activation(x, layer.act);
         }
         x
     }
-}
 
-fn normalise(g: &mut Graph, x: String, p: &ExportedPolicy) -> String {
-    let Some(n) = &p.norm else { return x };
-    let d = n.mean.len() as i64;
-    let std: Vec<f64> = n.var.iter().map(|v| (v + 1e-8).sqrt()).collect();
-    let mean = g.constant("obs_norm.mean".into(), vec![d], TensorData::F64(n.mean.clone()));
-    let std = g.constant("obs_norm.std".into(), vec![d], TensorData::F64(std));
-    let x = g.node("Cast", vec![x], vec![("to", Attr::Int(DOUBLE))]);
-    let x = g.node("Sub", vec![x, mean], vec![]);
-    let x = g.node("Div", vec![x, std], vec![]);
-    let x = g.node("Cast", vec![x], vec![("to", Attr::Int(FLOAT))]);
-    g.clip(x, -n.clip, n.clip, "obs_norm")
-}
-
-/// The actor of `p` as a graph with input [`INPUT_NAME`] and output [`OUTPUT_NAME`].
-pub fn policy_graph(p: &ExportedPolicy) -> Result<Graph, ExportError> {
-    let (d, a) = (p.meta.obs_dim, p.meta.act_dim);
-    let mut g = Graph {
-        inputs: vec![(INPUT_NAME.into(), d)],
-        outputs: vec![(OUTPUT_NAME.into(), a)],
-        ..Graph::default()
-    };
-    let x = normalise(&mut g, INPUT_NAME.into(), p);
-    let rows = (p.meta.head == PolicyHead::TanhGaussian).then_some(a);
-    let params = &p.actor.params;
-    let y = match p.actor.arch() {
-        Arch::Plain(mlp) => g.mlp(x, mlp, params, "actor", rows),
-        Arch::Branched { branches, trunk } => {
-            let mut outs = Vec::new();
-            for (k, br) in branches.iter().enumerate() {
-                let idx: Vec<i64> = br.cols.iter().flat_map(|r| r.clone()).map(|c| c as i64).collect();
-                let idx =
-                    g.constant(format!("actor.b{k}.cols"), vec![idx.len() as i64], TensorData::I64(idx));
-                let xk = g.node("Gather", vec![x.clone(), idx], vec![("axis", Attr::Int(1))]);
-                outs.push(g.mlp(xk, &br.mlp, params, &format!("actor.b{k}"), None));
-            }
-            let h = g.node("Concat", outs, vec![("axis", Attr::Int(1))]);
-            g.mlp(h, trunk, params, "actor.trunk", rows)
+    /// The operator of `act` on `x` (none for the identity).
+    pub(crate) fn activation(&mut self, x: String, act: Activation) -> String {
+        match act {
+            Activation::Identity => x,
+            Activation::Relu => self.node("Relu", vec![x], vec![]),
+            Activation::Tanh => self.node("Tanh", vec![x], vec![]),
         }
-    };
-    let y = match p.meta.head {
-        PolicyHead::TanhGaussian => g.node("Tanh", vec![y], vec![]),
-        PolicyHead::Tanh => y,
-        PolicyHead::Gaussian => g.clip(y, -1.0, 1.0, "head"),
-    };
-    g.nodes.push(Node { op: "Identity", inputs: vec![y], outputs: vec![OUTPUT_NAME.into()], attrs: vec![] });
-    Ok(g)
+    }
 }

@@ -3,7 +3,8 @@
 //! Field numbers, from `onnx.proto`: ModelProto {ir_version 1, producer_name 2, graph 7,
 //! opset_import 8, metadata_props 14}; OperatorSetIdProto {domain 1, version 2}; GraphProto
 //! {node 1, name 2, initializer 5, input 11, output 12}; NodeProto {input 1, output 2, name 3,
-//! op_type 4, attribute 5}; AttributeProto {name 1, f 2, i 3, type 20 (FLOAT 1, INT 2)};
+//! op_type 4, attribute 5}; AttributeProto {name 1, f 2, i 3, ints 8, type 20 (FLOAT 1, INT 2,
+//! INTS 7)};
 //! TensorProto {dims 1, data_type 2 (FLOAT 1, INT64 7, DOUBLE 11), name 8, raw_data 9};
 //! ValueInfoProto {name 1, type 2}; TypeProto {tensor_type 1}; TypeProto.Tensor {elem_type 1,
 //! shape 2}; TensorShapeProto {dim 1}; Dimension {dim_value 1, dim_param 2};
@@ -22,6 +23,10 @@ const IR_VERSION: i64 = 8;
 pub const INPUT_NAME: &str = "obs";
 /// Name of the action output.
 pub const OUTPUT_NAME: &str = "action";
+/// Name of a history policy's memory input ([`crate::memory`]).
+pub const MEMORY_IN_NAME: &str = "history";
+/// Name of a history policy's updated memory output.
+pub const MEMORY_OUT_NAME: &str = "history_out";
 
 /// `TensorProto.DataType` codes.
 pub(crate) const FLOAT: i64 = 1;
@@ -68,6 +73,10 @@ fn attribute(name: &str, a: &Attr) -> Vec<u8> {
         Attr::Int(i) => {
             put_int(&mut b, 3, *i);
             put_int(&mut b, 20, 2);
+        }
+        Attr::Ints(v) => {
+            put_packed_ints(&mut b, 8, v);
+            put_int(&mut b, 20, 7);
         }
     }
     b
@@ -129,8 +138,22 @@ pub fn export_onnx(policy: &Path, out: &Path) -> Result<usize, crate::ExportErro
 }
 
 fn serde_json_meta(p: &hexapod_rl::ExportedPolicy) -> String {
+    let history = match &p.meta.history {
+        Some(h) => format!(
+            "{{\"frames\":{},\"stride\":{},\"channels\":{},\"memory_width\":{}}}",
+            h.frames,
+            h.stride,
+            h.channels(),
+            crate::memory::memory_width(h)
+        ),
+        None => "null".into(),
+    };
     format!(
-        "{{\"algo\":\"{}\",\"obs_dim\":{},\"act_dim\":{},\"head\":\"{:?}\"}}",
-        p.meta.algo, p.meta.obs_dim, p.meta.act_dim, p.meta.head
+        "{{\"algo\":\"{}\",\"obs_dim\":{},\"frame_dim\":{},\"act_dim\":{},\"head\":\"{:?}\",\"history\":{history}}}",
+        p.meta.algo,
+        p.meta.obs_dim,
+        p.frame_dim(),
+        p.meta.act_dim,
+        p.meta.head
     )
 }

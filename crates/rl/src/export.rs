@@ -172,7 +172,7 @@ impl ExportedPolicy {
             None
         };
         if let Some(h) = &meta.history {
-            let frame = meta.obs_dim.checked_sub(h.width()).unwrap_or(0);
+            let frame = meta.obs_dim.saturating_sub(h.width());
             h.validate(frame).map_err(CheckpointError::Metadata)?;
         }
         Ok(Self { cache: actor.cache(1), buf: Vec::new(), actor, norm, meta, stacks: vec![], rows: vec![] })
