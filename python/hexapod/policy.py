@@ -43,11 +43,19 @@ class Policy:
 
     @property
     def obs_dim(self) -> int:
-        """Observation width it reads."""
+        """Observation width it reads: the env's observation (a policy with memory keeps its
+        window of past observations inside)."""
         return self._native.obs_dim
 
+    @property
+    def memory(self) -> bool:
+        """Whether the actor keeps a window of past observations (``reset`` clears it)."""
+        return self._native.memory
+
     def act(self, obs: np.ndarray) -> np.ndarray:
-        """Deterministic action(s): ``(obs_dim,)`` → ``(18,)``, ``(n, obs_dim)`` → ``(n, 18)``."""
+        """Deterministic action(s): ``(obs_dim,)`` → ``(act_dim,)``, ``(n, obs_dim)`` →
+        ``(n, act_dim)``. With memory, each call is one control step and row ``i`` is robot
+        ``i`` (its own window), so keep the batch size fixed within an episode."""
         x = np.ascontiguousarray(obs, dtype=np.float32)
         n = 1 if x.ndim == 1 else x.shape[0]
         out = np.empty((n, self._native.act_dim), np.float32)
@@ -55,8 +63,9 @@ class Policy:
         return out[0] if x.ndim == 1 else out
 
     def reset(self) -> None:
-        """Forget the episode so far: call at every env reset. A no-op for a memoryless actor
-        (all shipped ones); an actor over a window of past observations clears it."""
+        """Forget the episode so far: call at every env reset. An actor over a window of past
+        observations restarts from an empty window (every robot of the batch), as ``hexapod
+        eval`` does at each episode start; a no-op for a memoryless actor."""
         self._native.reset()
 
     def _settings(self, task: str | None) -> tuple[str, dict[str, Any]]:

@@ -33,6 +33,7 @@ pub struct PyPolicy {
     path: PathBuf,
     obs_dim: usize,
     act_dim: usize,
+    memory: bool,
     algo: String,
     env_json: Option<String>,
 }
@@ -47,8 +48,10 @@ impl PyPolicy {
             ExportedPolicy::load(&file).map_err(|e| value_err(format!("`{}`: {e}", file.display())))?;
         let m = &policy.meta;
         Ok(Self {
-            obs_dim: m.obs_dim,
+            // A history policy takes one frame per call and keeps the window itself.
+            obs_dim: policy.frame_dim(),
             act_dim: m.act_dim,
+            memory: m.history.is_some(),
             algo: m.algo.clone(),
             env_json: m.extra.get("env").map(|v| v.to_string()),
             path: file,
@@ -62,10 +65,17 @@ impl PyPolicy {
         self.path.clone()
     }
 
-    /// Observation width it reads.
+    /// Observation width it reads per call: the env's observation (for a history policy the
+    /// current frame; the window of past frames is kept inside).
     #[getter]
     fn obs_dim(&self) -> usize {
         self.obs_dim
+    }
+
+    /// Whether the actor keeps a window of past observations (cleared by `reset`).
+    #[getter]
+    fn memory(&self) -> bool {
+        self.memory
     }
 
     /// Action width it writes.
@@ -105,7 +115,13 @@ impl PyPolicy {
         write(out, &actions, "action")
     }
 
-    /// Forget the episode so far. The shipped actors are memoryless (a no-op); an actor over a
-    /// window of past observations clears its window here.
-    fn reset(&self) {}
+    /// Forget the episode so far: an actor over a window of past observations restarts from
+    /// an empty window (zeros before the next observation, as `hexapod eval` at each episode
+    /// start); a no-op for a memoryless actor.
+    fn reset(&self, py: Python<'_>) -> PyResult<()> {
+        py.detach(|| {
+            self.policy.lock().map_err(|_| poisoned())?.reset_memory();
+            Ok(())
+        })
+    }
 }
