@@ -48,6 +48,11 @@ class Policy:
         return self._native.obs_dim
 
     @property
+    def act_dim(self) -> int:
+        """Action width it writes."""
+        return self._native.act_dim
+
+    @property
     def memory(self) -> bool:
         """Whether the actor keeps a window of past observations (``reset`` clears it)."""
         return self._native.memory

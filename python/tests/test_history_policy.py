@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import hexapod
+from test_policy import read_trace
 
 STEPS = 40
 
@@ -85,10 +86,17 @@ def test_the_gymnasium_episode_is_the_one_hexapod_eval_runs(history_run, hexapod
     observations(policy, env, seed=1)
     obs, _ = env.reset(seed=hexapod.eval_episode_seed(seed, 0))
     policy.reset()
+    positions = []
     while True:
         obs, _, terminated, truncated, info = env.step(policy.act(obs))
+        positions.append((info["t"], info["x"], info["y"], info["z"]))
         if terminated or truncated:
             break
     metrics = dict(info["metrics"])
     metrics.pop("return")
     assert metrics == expected
+    rows = read_trace(tmp_path / "trace.csv")
+    assert len(rows) == len(positions)
+    for row, (t, x, y, z) in zip(rows, positions):
+        assert float(row["t_s"]) == pytest.approx(t, abs=1e-9)
+        assert [float(row[c]) for c in ("x_m", "y_m", "z_m")] == pytest.approx([x, y, z], abs=1e-6)
