@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use hexapod_env::HexapodEnv;
 use hexapod_rl::{ExportedPolicy, HistoryPolicy, Policy};
-use hexapod_runtime::{load_policy, Controller, Robot};
+use hexapod_runtime::{load_policy, Controller, Robot, JOINTS};
 use hexapod_train::evaluate::{eval_config, eval_episode_seed, run_episode, PolicyController};
 use hexapod_train::sim_robot::SimRobot;
 use hexapod_train::TrainError;
@@ -101,9 +101,9 @@ impl hexapod_train::evaluate::Controller for Recorder<'_> {
     }
 }
 
-/// One evaluation episode of a history policy, as `hexapod eval` runs it: every frame and
-/// action.
-fn history_episode(file: &Path, seed: u64) -> Result<(Vec<f32>, Vec<f32>, usize)> {
+/// One evaluation episode as `hexapod eval` runs it (for the policies the robot runtime does not
+/// run: with memory, or with more actions than servos): every observation and action.
+fn eval_episode(file: &Path, seed: u64) -> Result<(Vec<f32>, Vec<f32>, usize)> {
     let mut policy = ExportedPolicy::load(file)?;
     let cfg = eval_config(&crate::cmd_eval::env_config_of(&policy, file)?);
     let mut env = HexapodEnv::new(cfg)?;
@@ -148,8 +148,10 @@ fn write_reference(
     write_f32(&dir.join("random_obs.f32"), &obs)?;
     write_f32(&dir.join("random_act.f32"), &act)?;
     let memory = policy.meta.history.is_some();
-    let (obs, act, steps) =
-        if memory { history_episode(file, a.seed)? } else { episode_reference(file, a.seed)? };
+    let (obs, act, steps) = match memory || policy.meta.act_dim != JOINTS {
+        true => eval_episode(file, a.seed)?,
+        false => episode_reference(file, a.seed)?,
+    };
     write_f32(&dir.join("episode_obs.f32"), &obs)?;
     write_f32(&dir.join("episode_act.f32"), &act)?;
     let episode_resets: Vec<usize> = if memory { vec![0] } else { vec![] };
