@@ -114,6 +114,7 @@ impl Graph {
         self.nodes.push(Node { op: "Identity", inputs: vec![x], outputs: vec![name.into()], attrs: vec![] });
     }
 
+    /// `Clip` of `x` to `[lo, hi]` (constants named after `tag`).
     pub(crate) fn clip(&mut self, x: String, lo: f32, hi: f32, tag: &str) -> String {
         let lo = self.constant(format!("{tag}.lo"), vec![], TensorData::F32(vec![lo]));
         let hi = self.constant(format!("{tag}.hi"), vec![], TensorData::F32(vec![hi]));
