@@ -106,6 +106,11 @@ class Policy:
             )
 
 
-EVAL_SETTINGS: dict[str, Any] = {"termination.pit_entry": False, "obstacle_prob": 1.0}
-"""What ``hexapod eval`` changes in a policy's env config: every episode has its obstacle, and
-an entry into a pit does not end the episode (the evaluator counts it)."""
+EVAL_SETTINGS: dict[str, Any] = {
+    "termination.pit_entry": False,
+    "obstacle_prob": 1.0,
+    **{f"curriculum.{task}": 0.0 for task in ("walk", "avoid-pit", "avoid-slope", "mixed")},
+}
+"""What ``hexapod eval`` changes in a policy's env config: every episode has its obstacle, an
+entry into a pit does not end the episode (the evaluator counts it), and no training curriculum
+draws the task (``crates/train/src/evaluate.rs``, ``eval_config``)."""

@@ -30,8 +30,7 @@ def history_run(root, hexapod_bin, tmp_path_factory):
 def eval_env(policy, task):
     """The env `hexapod eval` steps: the policy's config with the evaluation protocol (every
     episode has its obstacle, a pit entry does not end it, no curriculum draw)."""
-    table = {k: v for k, v in policy.env_config.items() if k not in ("task", "curriculum")}
-    return hexapod.HexapodEnv(task, config=table, **hexapod.EVAL_SETTINGS)
+    return policy.make_env(task, **hexapod.EVAL_SETTINGS)
 
 
 def observations(policy, env, seed):

@@ -2,6 +2,7 @@
 
 import gymnasium as gym
 import numpy as np
+import torch
 from stable_baselines3 import SAC
 from stable_baselines3.common.monitor import Monitor
 
@@ -9,6 +10,9 @@ import hexapod  # noqa: F401  (registers the ids)
 
 
 def test_sac_runs_2000_steps_on_walk():
+    # One intra-op thread: on a loaded 2-core machine a second OpenMP thread spins at every
+    # barrier waiting for a descheduled peer, which made this test take tens of minutes.
+    torch.set_num_threads(1)
     env = Monitor(gym.make("hexapod/Walk-v0"))
     model = SAC("MlpPolicy", env, learning_starts=200, batch_size=64, seed=0, device="cpu", verbose=0)
     model.learn(total_timesteps=2000)
