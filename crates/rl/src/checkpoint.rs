@@ -165,9 +165,9 @@ impl TensorWriter {
             .map(|(n, d, s, b)| TensorView::new(*d, s.clone(), b).map(|v| (n.clone(), v)))
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
-        let meta = Some(metadata);
-        let bytes =
-            safetensors::serialize(views, &meta).map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
+        let bytes = safetensors::serialize(views, &Some(metadata.clone()))
+            .map_err(|e| CheckpointError::Corrupt(e.to_string()))?;
+        let bytes = sorted_metadata(bytes, &metadata)?;
         let mut tmp = path.as_os_str().to_owned();
         tmp.push(".tmp");
         let tmp = PathBuf::from(tmp);
@@ -176,6 +176,28 @@ impl TensorWriter {
         f.write_all(&bytes).and_then(|_| f.sync_all()).map_err(|e| io(e, &tmp))?;
         std::fs::rename(&tmp, path).map_err(|e| io(e, path))
     }
+}
+
+/// `bytes` (a serialised file whose header holds `metadata`) with the metadata entries in
+/// sorted order. `safetensors::serialize` writes them in the `HashMap`'s iteration order, which
+/// differs from map to map, so two runs with the same seed wrote the same tensors and entries in
+/// different bytes; sorted, the file is a function of its contents. Same entries, same length.
+fn sorted_metadata(
+    mut bytes: Vec<u8>,
+    metadata: &HashMap<String, String>,
+) -> Result<Vec<u8>, CheckpointError> {
+    let corrupt = |e: String| CheckpointError::Corrupt(format!("sorting the metadata: {e}"));
+    let written = serde_json::to_string(metadata).map_err(|e| corrupt(e.to_string()))?;
+    let sorted: std::collections::BTreeMap<_, _> = metadata.iter().collect();
+    let sorted = serde_json::to_string(&sorted).map_err(|e| corrupt(e.to_string()))?;
+    let n = bytes.get(..8).map(|b| u64::from_le_bytes(b.try_into().unwrap_or([0; 8])) as usize);
+    let header = n.and_then(|n| bytes.get(8..8 + n)).ok_or_else(|| corrupt("short header".into()))?;
+    let at = header
+        .windows(written.len())
+        .position(|w| w == written.as_bytes())
+        .ok_or_else(|| corrupt("metadata not found in the header".into()))?;
+    bytes[8 + at..8 + at + sorted.len()].copy_from_slice(sorted.as_bytes());
+    Ok(bytes)
 }
 
 /// Validating reader over a checkpoint's bytes.

@@ -156,3 +156,27 @@ fn a_checkpoint_whose_checksum_key_and_a_weight_changed_is_refused() {
     assert!(matches!(err.cause(), CheckpointError::Unsealed), "{err}");
     std::fs::remove_file(&path).ok();
 }
+
+#[test]
+fn the_same_contents_give_the_same_bytes_whatever_the_metadata_map_order() {
+    use hexapod_rl::checkpoint::TensorWriter;
+    let dir = std::env::temp_dir().join(format!("hexapod-meta-order-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let files: Vec<Vec<u8>> = (0..6)
+        .map(|k| {
+            // A fresh map each time: its hasher's random keys give another iteration order.
+            let mut w = TensorWriter::default();
+            w.f32("w", vec![2, 2], &[1.0, 2.0, 3.0, 4.0]);
+            for i in 0..12 {
+                w.metadata.insert(format!("key{i}"), format!("value {i}"));
+            }
+            let path = dir.join(format!("f{k}.safetensors"));
+            w.write_atomic(&path).expect("write");
+            std::fs::read(&path).expect("read")
+        })
+        .collect();
+    for f in &files[1..] {
+        assert_eq!(f, &files[0], "the header's bytes depend on the metadata map's order");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
