@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import hexapod
-from test_policy import read_trace
+from test_policy import read_trace, run_eval_episode
 
 STEPS = 40
 
@@ -83,16 +83,7 @@ def test_the_gymnasium_episode_is_the_one_hexapod_eval_runs(history_run, hexapod
     env = eval_env(policy, task)
     # A first episode leaves the window full: the reset must clear it for the evaluated one.
     observations(policy, env, seed=1)
-    obs, _ = env.reset(seed=hexapod.eval_episode_seed(seed, 0))
-    policy.reset()
-    positions = []
-    while True:
-        obs, _, terminated, truncated, info = env.step(policy.act(obs))
-        positions.append((info["t"], info["x"], info["y"], info["z"]))
-        if terminated or truncated:
-            break
-    metrics = dict(info["metrics"])
-    metrics.pop("return")
+    metrics, positions = run_eval_episode(policy, env, hexapod.eval_episode_seed(seed, 0))
     assert metrics == expected
     rows = read_trace(tmp_path / "trace.csv")
     assert len(rows) == len(positions)

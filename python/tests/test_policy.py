@@ -53,6 +53,23 @@ def test_a_missing_policy_names_the_folder(tmp_path):
         hexapod.Policy.load(tmp_path)
 
 
+def run_eval_episode(policy, env, seed):
+    """One episode from `seed` as `hexapod eval` runs it:
+    reset, clear the policy's memory, act until the end. Returns the metrics (without the
+    return, which the eval file does not hold) and every step's (t, x, y, z)."""
+    obs, _ = env.reset(seed=seed)
+    policy.reset()
+    positions = []
+    while True:
+        obs, _, terminated, truncated, info = env.step(policy.act(obs))
+        positions.append((info["t"], info["x"], info["y"], info["z"]))
+        if terminated or truncated:
+            break
+    metrics = dict(info["metrics"])
+    metrics.pop("return")
+    return metrics, positions
+
+
 def read_trace(path):
     """Rows of a `hexapod eval --trace` CSV (after its `# hexapod-trace` comment line)."""
     with open(path, newline="") as f:
@@ -73,16 +90,7 @@ def test_the_gymnasium_episode_is_the_one_hexapod_eval_runs(root, hexapod_bin, t
     policy = hexapod.Policy.load(folder)
     env = policy.make_env(task, **hexapod.EVAL_SETTINGS)
     for k in range(episodes):
-        obs, _ = env.reset(seed=hexapod.eval_episode_seed(seed, k))
-        policy.reset()
-        positions = []
-        while True:
-            obs, _, terminated, truncated, info = env.step(policy.act(obs))
-            positions.append((info["t"], info["x"], info["y"], info["z"]))
-            if terminated or truncated:
-                break
-        metrics = dict(info["metrics"])
-        metrics.pop("return")
+        metrics, positions = run_eval_episode(policy, env, hexapod.eval_episode_seed(seed, k))
         assert metrics == expected[k]
         rows = read_trace(tmp_path / ("trace.csv" if k == 0 else f"trace_{k}.csv"))
         assert len(rows) == len(positions)
