@@ -356,6 +356,7 @@ impl HexapodEnv {
             vz,
             h_rate: (height - ep.height) / self.dt(),
             v_lat: lateral,
+            v_horizontal: vx.hypot(vy),
             action,
             prev_action: &ep.prev_action[..self.act_dim],
             torque: &sim.data().actuator_force()[..18],

@@ -9,7 +9,7 @@
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
 //! Extra shaping terms (action rate, mechanical power, vertical velocity, the rate of the torso's
-//! height above the ground, lateral velocity, a one-off termination penalty) exist for
+//! height above the ground, lateral velocity, standing still, a one-off termination penalty) exist for
 //! experiments; their weights default to zero, so the default reward is the paper's.
 
 use serde::{Deserialize, Serialize};
@@ -45,6 +45,11 @@ pub struct RewardWeights {
     /// [per episode]. Default 0 (the paper). Without it a terminal state is worth 0, so a detour
     /// whose steps score below 0 (no forward speed, a heading penalty) is worse than falling in.
     pub termination: f64,
+    /// Weight on standing still, max(0, 1 − |v_h|/v_tar) with v_h the torso's horizontal speed in
+    /// any direction [per step]. Default 0. With a goal reward, stopping in front of a pit costs
+    /// only the missing progress while a steep detour also pays the heading and lateral terms,
+    /// so a stop is the safer optimum; this term charges the stop itself.
+    pub stall: f64,
 }
 
 impl Default for RewardWeights {
@@ -59,6 +64,7 @@ impl Default for RewardWeights {
             height_rate: 0.0,
             lateral_velocity: 0.0,
             termination: 0.0,
+            stall: 0.0,
         }
     }
 }
@@ -114,6 +120,11 @@ pub fn lateral_velocity_penalty(v_lat: f64) -> f64 {
     v_lat * v_lat
 }
 
+/// Stall penalty max(0, 1 − v_h/v_tar): 1 at rest, 0 at or above the target speed in any direction.
+pub fn stall_penalty(v_horizontal: f64, v_target: f64) -> f64 {
+    (1.0 - v_horizontal.abs() / v_target).max(0.0)
+}
+
 /// Termination penalty: 1 on the step that ends the episode as terminated, else 0.
 pub fn termination_penalty(terminated: bool) -> f64 {
     f64::from(u8::from(terminated))
@@ -138,6 +149,8 @@ pub struct RewardInputs<'a> {
     pub h_rate: f64,
     /// Torso horizontal velocity across the start heading [m/s].
     pub v_lat: f64,
+    /// Torso horizontal speed in any direction [m/s].
+    pub v_horizontal: f64,
     /// This step's normalised action.
     pub action: &'a [f32],
     /// Previous step's normalised action.
@@ -171,6 +184,8 @@ pub struct RewardTerms {
     pub lateral_velocity_raw: f64,
     /// 1 on the terminating step.
     pub termination_raw: f64,
+    /// max(0, 1 − v_h/v_tar).
+    pub stall_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -189,13 +204,15 @@ pub struct RewardTerms {
     pub lateral_velocity: f64,
     /// −w·[terminated].
     pub termination: f64,
+    /// −w·max(0, 1 − v_h/v_tar).
+    pub stall: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 9;
+    pub const N: usize = 10;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -209,6 +226,7 @@ impl RewardTerms {
             ("height_rate", self.height_rate),
             ("lateral_velocity", self.lateral_velocity),
             ("termination", self.termination),
+            ("stall", self.stall),
         ]
     }
 }
@@ -226,6 +244,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         height_rate_raw: height_rate_penalty(x.h_rate),
         lateral_velocity_raw: lateral_velocity_penalty(x.v_lat),
         termination_raw: termination_penalty(x.terminated),
+        stall_raw: stall_penalty(x.v_horizontal, x.v_target),
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -238,6 +257,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.height_rate = -w.height_rate * t.height_rate_raw;
     t.lateral_velocity = -w.lateral_velocity * t.lateral_velocity_raw;
     t.termination = -w.termination * t.termination_raw;
+    t.stall = -w.stall * t.stall_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
     t.total = paper
         + t.action_rate
@@ -245,7 +265,8 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         + t.vertical_velocity
         + t.height_rate
         + t.lateral_velocity
-        + t.termination;
+        + t.termination
+        + t.stall;
     t
 }
 
@@ -289,6 +310,7 @@ mod tests {
         assert!((height_rate_penalty(-0.02) - 4e-4).abs() < 1e-15);
         assert_eq!(lateral_velocity_penalty(0.5), 0.25);
         assert_eq!((termination_penalty(true), termination_penalty(false)), (1.0, 0.0));
+        assert_eq!((stall_penalty(0.0, 0.4), stall_penalty(0.1, 0.4), stall_penalty(0.5, 0.4)), (1.0, 0.75, 0.0));
     }
 
     #[test]
@@ -302,6 +324,7 @@ mod tests {
             height_rate: 3.0,
             lateral_velocity: 1.5,
             termination: 50.0,
+            stall: 2.0,
             ..Default::default()
         };
         for _ in 0..1000 {
@@ -318,6 +341,7 @@ mod tests {
                 vz: rng.gen_range(-1.0..1.0),
                 h_rate: rng.gen_range(-0.5..0.5),
                 v_lat: rng.gen_range(-1.0..1.0),
+                v_horizontal: rng.gen_range(0.0..1.0),
                 action: &a,
                 prev_action: &p,
                 torque: &tq,

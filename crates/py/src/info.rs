@@ -17,7 +17,7 @@ use hexapod_env::reward::RewardTerms;
 use hexapod_env::StepInfo;
 
 /// Names of the raw terms, in the order [`row`] writes them.
-const RAW: [&str; 9] = [
+const RAW: [&str; 10] = [
     "speed_raw",
     "heading_raw",
     "obstacle_raw",
@@ -27,6 +27,7 @@ const RAW: [&str; 9] = [
     "height_rate_raw",
     "lateral_velocity_raw",
     "termination_raw",
+    "stall_raw",
 ];
 
 /// Measurements after the reward terms.
@@ -50,7 +51,7 @@ const MEASURED: [&str; 14] = [
 /// Names of the flag entries (0 or 1 in the row; Python turns them into `bool`).
 pub const FLAGS: [&str; 3] = ["fell", "in_pit", "diverged"];
 
-fn raw_values(t: &RewardTerms) -> [f64; 9] {
+fn raw_values(t: &RewardTerms) -> [f64; 10] {
     [
         t.speed_raw,
         t.heading_raw,
@@ -61,6 +62,7 @@ fn raw_values(t: &RewardTerms) -> [f64; 9] {
         t.height_rate_raw,
         t.lateral_velocity_raw,
         t.termination_raw,
+        t.stall_raw,
     ]
 }
 
