@@ -5,6 +5,7 @@ mod cmd_bench_learner;
 mod cmd_bench_runtime;
 mod cmd_bench_timestep;
 mod cmd_bench_train;
+mod cmd_bench_velocity;
 mod cmd_demo;
 mod cmd_eval;
 mod cmd_export;
@@ -280,6 +281,24 @@ enum BenchCmd {
         #[arg(long)]
         json: bool,
     },
+    /// Leg-odometry velocity estimate against the true velocity, nominal and under `deploy`.
+    Velocity {
+        /// Config whose env (gait prior included) is run.
+        #[arg(long, default_value = "configs/blind.toml")]
+        config: PathBuf,
+        /// Task.
+        #[arg(long, default_value = "walk")]
+        task: String,
+        /// Episodes per setting.
+        #[arg(long, default_value_t = 10)]
+        episodes: usize,
+        /// First terrain seed.
+        #[arg(long, default_value_t = 1_000_000_000)]
+        seed: u64,
+        /// Print JSON (the only output format).
+        #[arg(long)]
+        json: bool,
+    },
     /// Physics timestep and integrator sweep with the fast tripod gait.
     Timestep {
         /// Print JSON (the only output format).
@@ -337,6 +356,9 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Bench { what: BenchCmd::Runtime { policy, steps, .. } } => {
             print_json(&cmd_bench_runtime::run(&policy, steps)?)
+        }
+        Command::Bench { what: BenchCmd::Velocity { config, task, episodes, seed, .. } } => {
+            print_json(&cmd_bench_velocity::run(&config, cmd_eval::parse_task(&task)?, episodes, seed)?)
         }
         Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
         Command::Terrain { kind, seed, out, sets } => {

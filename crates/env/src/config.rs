@@ -47,6 +47,9 @@ pub struct ObsConfig {
     /// Append the privileged slices (`contacts`, `terrain_scan`, `obstacle`, group
     /// "privileged"; `crate::privileged`) for an asymmetric critic. Default false.
     pub privileged: bool,
+    /// Leg-odometry velocity estimate `lin_vel_est` (`crate::velocity_estimate`): what the robot
+    /// can compute in place of the velocimeter. Off by default.
+    pub velocity_estimate: crate::velocity_estimate::VelocityEstimateConfig,
 }
 
 impl Default for ObsConfig {
@@ -59,6 +62,7 @@ impl Default for ObsConfig {
             joint_vel_scale: 0.1,
             noise: NoiseConfig::default(),
             privileged: false,
+            velocity_estimate: Default::default(),
         }
     }
 }
@@ -217,6 +221,7 @@ impl EnvConfig {
             ("obs.noise.ang_vel", n.ang_vel, 0.0, 10.0),
             ("obs.noise.joint_pos", n.joint_pos, 0.0, 1.0),
             ("obs.noise.joint_vel", n.joint_vel, 0.0, 10.0),
+            ("obs.velocity_estimate.tau_s", self.obs.velocity_estimate.tau_s, 0.001, 10.0),
             ("action.coxa_scale", self.action.coxa_scale, 0.0, 2.0),
             ("action.femur_scale", self.action.femur_scale, 0.0, 2.0),
             ("action.tibia_scale", self.action.tibia_scale, 0.0, 2.0),

@@ -22,6 +22,7 @@ use crate::steer::{SteerCommand, STEER_DIMS};
 use crate::step::{Step, StepInfo, StepResult};
 use crate::task::{TaskKind, HFIELD_RANGE};
 use crate::terrain_follow::FootholdMemory;
+use crate::velocity_estimate::{odometry_step, LegOdometry};
 use crate::EnvError;
 
 #[derive(Debug, Clone)]
@@ -45,6 +46,8 @@ struct Episode {
     reflex: Option<Reflex>,
     /// Remembered footholds and the body lift they ask for (with `gait_prior.terrain_follow`).
     follow: Option<(FootholdMemory, f64)>,
+    /// The leg-odometry velocity estimate (with `obs.velocity_estimate`).
+    odometry: Option<LegOdometry>,
     rng: ChaCha8Rng,
 }
 
@@ -207,6 +210,12 @@ impl HexapodEnv {
             follow: gp
                 .terrain_follow
                 .then(|| (FootholdMemory::for_robot(&self.spec, gp.follow_max_lift), 0.0)),
+            odometry: self
+                .cfg
+                .obs
+                .velocity_estimate
+                .enabled
+                .then(|| LegOdometry::new(&self.cfg.obs.velocity_estimate)),
             rng,
         });
         self.observe(obs);
@@ -424,10 +433,14 @@ impl HexapodEnv {
             ang_vel: sim.sensor::<3>(idx.imu_adr[1]),
             joint_pos: sim.joint_angles(),
             joint_vel: sim.joint_velocities(),
+            lin_vel_est: [0.0; 3],
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
         self.rand.corrupt(&mut p, dt);
+        if let Some(odo) = ep.odometry.as_mut() {
+            p.lin_vel_est = odometry_step(odo, &self.spec, &p, self.amap.neutral(), self.prior.is_some(), dt);
+        }
         // The reflex reads the orientation as observed (noise included): it is blind too.
         let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS + PRIVILEGED_DIM], 0);
         if let Some(ph) = phase {

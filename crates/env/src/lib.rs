@@ -25,6 +25,8 @@ pub mod task;
 pub mod terrain_follow;
 pub mod vec_env;
 mod vec_worker;
+pub mod velocity_check;
+pub mod velocity_estimate;
 
 pub use config::EnvConfig;
 pub use env::HexapodEnv;

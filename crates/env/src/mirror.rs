@@ -35,7 +35,7 @@ pub fn obs_mirror(layout: &ObsLayout) -> Vec<(usize, f32)> {
     for s in &layout.slices {
         let at = s.range.start;
         let signs: Vec<(usize, f32)> = match s.name {
-            "position" | "lin_vel" => vec![(0, 1.0), (1, -1.0), (2, 1.0)],
+            "position" | "lin_vel" | "lin_vel_est" => vec![(0, 1.0), (1, -1.0), (2, 1.0)],
             "orientation" => vec![(0, 1.0), (1, -1.0), (2, 1.0), (3, -1.0)],
             "ang_vel" => vec![(0, -1.0), (1, 1.0), (2, -1.0)],
             "joint_pos" | "joint_vel" | "prev_action" => joint_mirror().to_vec(),
@@ -57,8 +57,11 @@ mod tests {
 
     #[test]
     fn every_slice_of_the_widest_layout_is_a_signed_involution() {
-        let cfg = ObsConfig { paper_position: true, prev_action: true, command: true, ..Default::default() };
+        let mut cfg =
+            ObsConfig { paper_position: true, prev_action: true, command: true, ..Default::default() };
+        cfg.velocity_estimate.enabled = true;
         let layout = ObsLayout::new(&cfg, true, true, 18);
+        assert!(layout.get("lin_vel_est").is_some());
         let m = obs_mirror(&layout);
         assert_eq!(m.len(), layout.dim);
         for (i, &(s, g)) in m.iter().enumerate() {

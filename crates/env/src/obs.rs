@@ -9,6 +9,7 @@
 //! | `joint_vel` | 18 | joint angular velocities | rad/s × `joint_vel_scale` |
 //! | `prev_action` | 18 | previous action (optional) | [−1, 1] |
 //! | `command` | 1 | target speed v_tar (optional) | m/s |
+//! | `lin_vel_est` | 3 | leg-odometry velocity estimate, torso frame (optional, `crate::velocity_estimate`) | m/s |
 //! | `gait_phase` | 2 | (sin 2πφ, cos 2πφ) of the gait prior's phase (only with the prior) | – |
 //! | `reflex` | 6 | the pit reflex's mode (one-hot: walk, back, turn, skirt), side (±1, 0), heading error (only with `gait_prior.reflex`) | –, rad |
 //! | `contacts`, `terrain_scan`, `obstacle` | 6, 15, 4 | privileged state for the critic (only with `privileged`; `crate::privileged`) | –, m, – |
@@ -60,6 +61,9 @@ impl ObsLayout {
         if cfg.command {
             parts.push(("command", 1, "torso"));
         }
+        if cfg.velocity_estimate.enabled {
+            parts.push(("lin_vel_est", 3, "torso"));
+        }
         if gait_phase {
             parts.push(("gait_phase", 2, "legs"));
         }
@@ -109,6 +113,8 @@ pub struct Proprio {
     pub joint_pos: [f64; 18],
     /// Joint velocities [rad/s].
     pub joint_vel: [f64; 18],
+    /// Leg-odometry velocity estimate, torso frame [m/s] (observed with `velocity_estimate`).
+    pub lin_vel_est: [f64; 3],
 }
 
 /// Write the observation of `p` into `out` (length `layout.dim`); `prior` is what the gait
@@ -142,6 +148,9 @@ pub fn write_obs(
     }
     if cfg.command {
         put(&mut std::iter::once(v_target));
+    }
+    if cfg.velocity_estimate.enabled {
+        put(&mut p.lin_vel_est.iter().copied());
     }
     put(&mut prior.iter().copied());
     debug_assert_eq!(at, layout.dim);
@@ -188,5 +197,10 @@ mod tests {
         assert_eq!(l.dim, 3 + 46 + 18 + 1 + 2);
         assert_eq!(l.get("position").map(|s| s.range.clone()), Some(0..3));
         assert_eq!(l.get("gait_phase").map(|s| s.group), Some("legs"));
+        let mut cfg = cfg;
+        cfg.velocity_estimate.enabled = true;
+        let e = ObsLayout::new(&cfg, true, false, 18);
+        assert_eq!(e.dim, l.dim + 3);
+        assert_eq!(e.get("lin_vel_est").map(|s| (s.range.clone(), s.group)), Some((68..71, "torso")));
     }
 }

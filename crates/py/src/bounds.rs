@@ -49,6 +49,8 @@ fn slice_bounds(env: &HexapodEnv, s: &Slice) -> Vec<(f64, f64)> {
         "orientation" | "prev_action" | "gait_phase" => sym(1.0),
         "position" => sym(MAX_POSITION),
         "lin_vel" => sym(MAX_LIN_VEL + 6.0 * noise.lin_vel),
+        // Leg odometry of noisy encoders: the velocimeter's bound with the same margin.
+        "lin_vel_est" => sym(MAX_LIN_VEL + 6.0 * noise.lin_vel),
         "ang_vel" => sym((MAX_ANG_VEL + 6.0 * noise.ang_vel) * o.ang_vel_scale),
         "joint_vel" => sym((MAX_JOINT_VEL + 6.0 * noise.joint_vel) * o.joint_vel_scale),
         "joint_pos" => {
