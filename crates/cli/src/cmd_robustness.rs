@@ -104,6 +104,22 @@ fn row(name: &str, m: f64, eval: &Value) -> Value {
     })
 }
 
+/// Draws `<out>/robustness.png|svg` from `LABEL=FILE.json` items (`hexapod robustness` outputs).
+pub fn figure(items: &[String], title: &str, out: &std::path::Path) -> Result<Vec<PathBuf>> {
+    use hexapod_eval::figures::{render, RobustnessFigure, RobustnessRun};
+    let mut runs = Vec::new();
+    for item in items {
+        let (label, file) =
+            item.split_once('=').with_context(|| format!("`{item}`: expected LABEL=FILE.json"))?;
+        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read `{file}`"))?;
+        runs.push((label.to_string(), RobustnessRun::from_json(&text, file)?));
+    }
+    let fig = RobustnessFigure { title: title.to_string(), runs };
+    fig.validate()?;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create `{}`", out.display()))?;
+    Ok(render(&fig, out, "robustness")?)
+}
+
 /// Runs the table for one controller (`base` holds the policy, task, episodes and seed).
 pub fn run(base: EvalArgs, magnitudes: &[f64], out: Option<PathBuf>) -> Result<Value> {
     if magnitudes.iter().any(|m| !(0.0..=1.5).contains(m)) {

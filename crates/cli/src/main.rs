@@ -152,6 +152,18 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Bar figure (PNG + SVG) of `hexapod robustness` outputs: success per perturbation.
+    RobustnessFigure {
+        /// `LABEL=FILE.json`, one per controller (same perturbation rows).
+        #[arg(required = true)]
+        inputs: Vec<String>,
+        /// Title above the bars.
+        #[arg(long, default_value = "Success under perturbations")]
+        title: String,
+        /// Folder for robustness.png and robustness.svg.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Figures (PNG + SVG) and a results page from run and eval folders.
     Report {
         /// Run folders, eval folders, or folders holding them.
@@ -398,6 +410,12 @@ fn run(cli: Cli) -> Result<()> {
                 perturb: Default::default(),
             };
             print_json(&cmd_robustness::run(base, &magnitudes, out)?)
+        }
+        Command::RobustnessFigure { inputs, title, out } => {
+            for f in cmd_robustness::figure(&inputs, &title, &out)? {
+                println!("{}", f.display());
+            }
+            Ok(())
         }
         Command::Report { inputs, out } => {
             for f in cmd_report::run(&inputs, &out)? {
