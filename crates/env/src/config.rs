@@ -24,6 +24,10 @@ pub enum VelocityMode {
     /// the heading penalty (eq. 16) taken against the bearing to it: progress on the way round
     /// an obstacle still pays, so a detour is worth more than a fall (eq. 14 makes it worth less).
     Goal,
+    /// As `Goal`, but once the body can have felt an obstacle that blocks the way to the goal,
+    /// velocity and heading are taken along the way round it (`crate::detour`); the lateral
+    /// penalty then runs across that direction too.
+    Detour,
 }
 
 /// Observation options (layout in [`crate::obs`]).
@@ -139,6 +143,8 @@ pub struct EnvConfig {
     /// Distance of the goal ahead of the spawn along the start heading, with `velocity = "goal"`
     /// [m]. Default 6 (beyond the 4 m a 10-s episode covers at 0.4 m/s, so it is never reached).
     pub goal_distance: f64,
+    /// The way round felt obstacles, with `velocity = "detour"`.
+    pub detour: crate::detour::DetourConfig,
     /// Per-episode draw of the task (terrain kind) from weights; all zero (default) → `task`.
     pub curriculum: Curriculum,
     /// Control rate [Hz]. Default 50 (the stock robot's loop).
@@ -181,6 +187,7 @@ impl Default for EnvConfig {
             v_target: 0.4,
             velocity: VelocityMode::Forward,
             goal_distance: 6.0,
+            detour: Default::default(),
             curriculum: Curriculum::default(),
             control_hz: 50.0,
             episode_seconds: None,
@@ -221,6 +228,8 @@ impl EnvConfig {
             ("obs.noise.ang_vel", n.ang_vel, 0.0, 10.0),
             ("obs.noise.joint_pos", n.joint_pos, 0.0, 1.0),
             ("obs.noise.joint_vel", n.joint_vel, 0.0, 10.0),
+            ("detour.notice_m", self.detour.notice_m, 0.0, 2.0),
+            ("detour.clearance_m", self.detour.clearance_m, 0.0, 1.0),
             ("obs.velocity_estimate.tau_s", self.obs.velocity_estimate.tau_s, 0.001, 10.0),
             ("action.coxa_scale", self.action.coxa_scale, 0.0, 2.0),
             ("action.femur_scale", self.action.femur_scale, 0.0, 2.0),

@@ -12,6 +12,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::action::ActionMap;
 use crate::config::{EnvConfig, VelocityMode};
+use crate::detour::{detour_direction, Disc};
 use crate::gait_prior::GaitPrior;
 use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
 use crate::privileged::{write_privileged, BodyState, PRIVILEGED_DIM};
@@ -324,6 +325,12 @@ impl HexapodEnv {
         fell || diverged || (self.cfg.termination.pit_entry && in_pit)
     }
 
+    /// Every obstacle's footprint (pit with approach ring, hill base).
+    fn discs(&self) -> Vec<Disc> {
+        let obs = &self.terrain.obstacles;
+        obs.iter().map(|o| Disc { centre: o.centre_m(), radius: o.footprint_radius_m() }).collect()
+    }
+
     /// Torso height above the terrain under it [m].
     fn height_above_ground(&self) -> f64 {
         let p = self.sim.torso_pos();
@@ -347,13 +354,23 @@ impl HexapodEnv {
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let [forward, lateral] = heading_vel;
         let pos = sim.torso_pos();
-        let bearing = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
+        let dir = match self.cfg.velocity {
+            VelocityMode::Detour => detour_direction([pos[0], pos[1]], ep.goal, &self.discs(), &self.cfg.detour),
+            _ => {
+                let b = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
+                [b.cos(), b.sin()]
+            }
+        };
         let v = match self.cfg.velocity {
             VelocityMode::Forward => forward,
             VelocityMode::Horizontal => vx.hypot(vy),
-            VelocityMode::Goal => vx * bearing.cos() + vy * bearing.sin(),
+            VelocityMode::Goal | VelocityMode::Detour => vx * dir[0] + vy * dir[1],
         };
-        let heading_ref = if self.cfg.velocity == VelocityMode::Goal { bearing } else { ep.yaw0 };
+        let (heading_ref, lateral) = match self.cfg.velocity {
+            VelocityMode::Goal => (dir[1].atan2(dir[0]), lateral),
+            VelocityMode::Detour => (dir[1].atan2(dir[0]), vy * dir[0] - vx * dir[1]),
+            _ => (ep.yaw0, lateral),
+        };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
         let joint_vel = sim.joint_velocities();
         let x = RewardInputs {

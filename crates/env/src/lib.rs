@@ -10,6 +10,7 @@ pub mod action;
 pub mod bench;
 pub mod config;
 pub mod curriculum;
+pub mod detour;
 mod env;
 pub mod gait_prior;
 pub mod mirror;

@@ -1,0 +1,133 @@
+//! The reference direction of `velocity = "detour"`: the bearing to the goal, or, once the body
+//! can have felt an obstacle that blocks the way to it, the way round that obstacle.
+//!
+//! Every obstacle is a disc (a pit with its approach ring, a hill's base) grown by a clearance
+//! `c` for the robot's half width: `R = r + c`. An obstacle is *felt* once the torso is within
+//! `r + notice` of its centre (the front feet then stand on its approach ring or flank), and it
+//! *blocks* when the straight line to the goal passes within `R` of its centre ahead of the robot.
+//! For the nearest felt, blocking obstacle at distance `d` and bearing `α`, the direction is the
+//! tangent to the grown disc, `α ± asin(R/d)` (inside it, `α ± π/2`: along its edge), on the side
+//! nearer the goal's bearing. The speed reward (eq. 15) then pays progress along the way round
+//! as it pays progress towards the goal, the heading penalty (eq. 16) is taken against it, and
+//! before the body can have felt anything the reward is the `goal` reward: it never asks the
+//! blind actor to react to what it cannot sense.
+
+use serde::{Deserialize, Serialize};
+
+/// Settings of the detour direction (`[env.detour]`, used with `velocity = "detour"`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DetourConfig {
+    /// How far outside an obstacle's footprint the torso is when the body feels it [m].
+    /// Default 0.3: the front feet reach ≈ 0.2 m ahead of the torso, and a pit's approach ring
+    /// starts sloping at the footprint's edge.
+    pub notice_m: f64,
+    /// Clearance added to the footprint for the way round [m]. Default 0.2, the half width
+    /// of the robot with its feet out.
+    pub clearance_m: f64,
+}
+
+impl Default for DetourConfig {
+    fn default() -> Self {
+        Self { notice_m: 0.3, clearance_m: 0.2 }
+    }
+}
+
+/// An obstacle's footprint: centre (x, y) [m] and radius [m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Disc {
+    /// World (x, y) of the centre [m].
+    pub centre: [f64; 2],
+    /// Radius [m].
+    pub radius: f64,
+}
+
+/// Unit reference direction (world x, y) from `pos` towards `goal` around the felt obstacles.
+pub fn detour_direction(pos: [f64; 2], goal: [f64; 2], discs: &[Disc], cfg: &DetourConfig) -> [f64; 2] {
+    let (gx, gy) = (goal[0] - pos[0], goal[1] - pos[1]);
+    let goal_dist = gx.hypot(gy).max(1e-9);
+    let goal_bearing = gy.atan2(gx);
+    let blocking = discs
+        .iter()
+        .filter_map(|o| {
+            let (dx, dy) = (o.centre[0] - pos[0], o.centre[1] - pos[1]);
+            let d = dx.hypot(dy);
+            let grown = o.radius + cfg.clearance_m;
+            let along = (dx * gx + dy * gy) / goal_dist;
+            let across = (dx * gy - dy * gx).abs() / goal_dist;
+            let felt = d < o.radius + cfg.notice_m;
+            let blocks = along > 0.0 && along < goal_dist + grown && across < grown;
+            (felt && blocks).then_some((d, dy.atan2(dx), grown))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    let Some((d, alpha, grown)) = blocking else { return [gx / goal_dist, gy / goal_dist] };
+    let half = if d > grown { (grown / d).asin() } else { std::f64::consts::FRAC_PI_2 };
+    let off = |a: f64| wrap(a - goal_bearing).abs();
+    let (left, right) = (alpha + half, alpha - half);
+    let dir = if off(left) <= off(right) { left } else { right };
+    [dir.cos(), dir.sin()]
+}
+
+/// Angle wrapped to (−π, π].
+fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let w = a.rem_euclid(t);
+    if w > std::f64::consts::PI {
+        w - t
+    } else {
+        w
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CFG: DetourConfig = DetourConfig { notice_m: 0.3, clearance_m: 0.2 };
+    const GOAL: [f64; 2] = [6.0, 0.0];
+
+    fn angle(v: [f64; 2]) -> f64 {
+        v[1].atan2(v[0])
+    }
+
+    #[test]
+    fn without_a_felt_blocking_obstacle_it_is_the_goal_bearing() {
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[], &CFG), [1.0, 0.0]);
+        // Ahead on the line but not yet felt (1.6 m away, footprint 0.6 m, notice 0.3 m).
+        let far = Disc { centre: [1.6, 0.0], radius: 0.6 };
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[far], &CFG), [1.0, 0.0]);
+        // Felt (0.93 < 0.95 m) but beside the way: 0.88 m off the line, grown radius 0.85 m.
+        let beside = Disc { centre: [0.3, 0.88], radius: 0.65 };
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[beside], &CFG), [1.0, 0.0]);
+        // Felt, but already behind.
+        let behind = Disc { centre: [-0.5, 0.1], radius: 0.6 };
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[behind], &CFG), [1.0, 0.0]);
+    }
+
+    #[test]
+    fn a_felt_blocking_obstacle_is_passed_on_its_far_side_along_the_tangent() {
+        // Centre 0.75 m ahead and 0.1 m to the left: felt (0.757 < 0.9), grown radius 0.8 > d,
+        // so the direction runs along its edge, on the right (away from the centre's side).
+        let o = Disc { centre: [0.75, 0.1], radius: 0.6 };
+        let a = angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG));
+        let alpha = 0.1f64.atan2(0.75);
+        assert!((a - (alpha - std::f64::consts::FRAC_PI_2)).abs() < 1e-12, "{a}");
+        // From 0.78 m (felt: < 0.85) a 0.55-m footprint's grown disc (0.75 m) is seen under
+        // ±asin(0.75/0.78).
+        let o = Disc { centre: [0.78, -0.0], radius: 0.55 };
+        let a = angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG));
+        assert!((a.abs() - (0.75f64 / 0.78).asin()).abs() < 1e-12, "{a}");
+        // A centre to the right sends it left.
+        let o = Disc { centre: [0.7, -0.2], radius: 0.6 };
+        assert!(angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG)) > 0.5);
+    }
+
+    #[test]
+    fn the_nearest_felt_obstacle_decides() {
+        let near = Disc { centre: [0.7, 0.1], radius: 0.6 };
+        let next = Disc { centre: [0.75, -0.1], radius: 0.6 };
+        let both = detour_direction([0.0, 0.0], GOAL, &[next, near], &CFG);
+        assert_eq!(both, detour_direction([0.0, 0.0], GOAL, &[near], &CFG));
+        assert!((both[0].hypot(both[1]) - 1.0).abs() < 1e-12);
+    }
+}
