@@ -16,13 +16,13 @@ fn every_config_in_configs_parses_and_validates() {
         if path.extension().is_some_and(|e| e == "toml") {
             let cfg = TrainConfig::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-            // The one recipe named after what it makes rather than its algorithm.
-            let algo_named = name.starts_with(cfg.algo.name()) || name == "blind";
+            // The recipes named after what they make rather than their algorithm.
+            let algo_named = name.starts_with(cfg.algo.name()) || name.starts_with("blind");
             assert!(algo_named, "{name} is not an {} config", cfg.algo.name());
             n += 1;
         }
     }
-    assert_eq!(n, 30, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, the shipped walk and pit recipes, and the blind all-terrain recipe");
+    assert_eq!(n, 31, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, the shipped walk and pit recipes, the blind all-terrain recipe and its fine-tune under randomisation");
 }
 
 fn err(text: &str) -> String {
