@@ -310,7 +310,10 @@ mod tests {
         assert!((height_rate_penalty(-0.02) - 4e-4).abs() < 1e-15);
         assert_eq!(lateral_velocity_penalty(0.5), 0.25);
         assert_eq!((termination_penalty(true), termination_penalty(false)), (1.0, 0.0));
-        assert_eq!((stall_penalty(0.0, 0.4), stall_penalty(0.1, 0.4), stall_penalty(0.5, 0.4)), (1.0, 0.75, 0.0));
+        assert_eq!(
+            (stall_penalty(0.0, 0.4), stall_penalty(0.1, 0.4), stall_penalty(0.5, 0.4)),
+            (1.0, 0.75, 0.0)
+        );
     }
 
     #[test]

@@ -142,7 +142,9 @@ impl BlindActorConfig {
             None
         };
         let arch = ActorArch::Split { branches, hidden: self.trunk.clone() };
-        Ok(BlindActor { arch, history, critic_cols: vec![0..layout.dim], inputs })
+        // The critics read the whole frame: one column range (a list, like a branch's columns).
+        let frame = 0..layout.dim;
+        Ok(BlindActor { arch, history, critic_cols: vec![frame], inputs })
     }
 }
 
