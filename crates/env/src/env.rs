@@ -254,9 +254,28 @@ impl HexapodEnv {
     /// Joint targets [rad] the next action is centred on: the neutral pose, or with the gait
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
+        let learned = self.cfg.gait_prior.steer.enabled.then(|| self.episode.as_ref().map(|ep| ep.steer));
+        self.centre_under(learned.flatten())
+    }
+
+    /// The centre the residuals of an action whose steering entries are `steering` ride on:
+    /// what [`Self::step_into`] maps them about once those entries have moved the steering
+    /// filter (it is [`Self::action_centre`] without learned steering). A controller outside
+    /// the env (the robot runtime) maps its targets about this centre.
+    pub fn action_centre_for(&self, steering: &[f32]) -> Result<[f64; 18], EnvError> {
+        let (cfg, ep) = (&self.cfg.gait_prior.steer, self.episode.as_ref().ok_or(EnvError::NotReset)?);
+        match <[f32; STEER_DIMS]>::try_from(steering) {
+            Ok(entries) if cfg.enabled => {
+                self.centre_under(Some(cfg.filter(&ep.steer, &cfg.command(entries), self.dt())))
+            }
+            _ => self.action_centre(),
+        }
+    }
+
+    /// The centre under the learned steering command `learned` (none: the reflex's or none).
+    fn centre_under(&self, learned: Option<SteerCommand>) -> Result<[f64; 18], EnvError> {
         let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
         let ep = self.episode.as_ref();
-        let learned = self.cfg.gait_prior.steer.enabled.then(|| ep.map(|ep| ep.steer)).flatten();
         let reflex = ep.and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
         let steer = learned.map_or(reflex, |c| self.cfg.gait_prior.steer.stride_scales(&c));
         let lift =
