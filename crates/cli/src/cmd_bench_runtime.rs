@@ -1,18 +1,23 @@
 //! `hexapod bench runtime`: µs per control step of the runtime (policy forward pass, checks and
 //! servo mapping; a robot that answers at once), for the allocation-free actor the robot runs
-//! and for the learner's engine.
+//! and for the learner's engine, one row per policy (by default the walk policy and the blind
+//! history policy with its steering entries).
+//!
+//! JSON: the first policy's row at the top level (the format of a single-policy run), and every
+//! row under `policies`.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
 use hexapod_runtime::bench::bench_steps;
 use hexapod_runtime::{load_policy, Controller, FlatActor, JOINTS};
 use serde_json::{json, Value};
 
-/// Runs `steps` control steps with each actor.
-pub fn run(policy: &Path, steps: usize) -> Result<Value> {
+/// One policy's row.
+fn row(policy: &Path, steps: usize) -> Result<Value> {
     let file = crate::cmd_eval::policy_file(policy)?;
     let (exact, servo) = load_policy(&file, [[-3.0, 3.0]; JOINTS])?;
+    let (history, act_dim) = (exact.meta.history.is_some(), exact.meta.act_dim);
     let mut flat = Controller::with_actor(FlatActor::new(&exact), servo.clone());
     let mut engine = Controller::with_actor(exact, servo);
     let (flat_mean, flat_median) = bench_steps(&mut flat, steps).map_err(|e| anyhow!(e))?;
@@ -20,8 +25,22 @@ pub fn run(policy: &Path, steps: usize) -> Result<Value> {
     Ok(json!({
         "policy": file,
         "steps": steps,
+        "obs_dim": flat.obs_dim(),
+        "act_dim": act_dim,
+        "history": history,
         "flat_actor_us_per_step": { "mean": flat_mean, "median_of_100_step_blocks": flat_median },
         "engine_us_per_step": { "mean": eng_mean, "median_of_100_step_blocks": eng_median },
         "control_period_us": 20_000,
     }))
+}
+
+/// Runs `steps` control steps with each actor of each policy.
+pub fn run(policies: &[PathBuf], steps: usize) -> Result<Value> {
+    if policies.is_empty() {
+        bail!("--policy: no policy given");
+    }
+    let rows = policies.iter().map(|p| row(p, steps)).collect::<Result<Vec<_>>>()?;
+    let mut out = rows[0].clone();
+    out["policies"] = Value::Array(rows);
+    Ok(out)
 }

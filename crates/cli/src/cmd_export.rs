@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use hexapod_env::HexapodEnv;
 use hexapod_rl::{ExportedPolicy, HistoryPolicy, Policy};
-use hexapod_runtime::{load_policy, Controller, Robot, JOINTS};
+use hexapod_runtime::{load_policy, Controller, Robot};
 use hexapod_train::evaluate::{eval_config, eval_episode_seed, run_episode, PolicyController};
 use hexapod_train::sim_robot::SimRobot;
 use hexapod_train::TrainError;
@@ -101,8 +101,8 @@ impl hexapod_train::evaluate::Controller for Recorder<'_> {
     }
 }
 
-/// One evaluation episode as `hexapod eval` runs it (for the policies the robot runtime does not
-/// run: with memory, or with more actions than servos): every observation and action.
+/// One evaluation episode as `hexapod eval` runs it (for a history policy, whose ONNX memory is
+/// checked against the evaluator's own `ExportedPolicy`): every observation and action.
 fn eval_episode(file: &Path, seed: u64) -> Result<(Vec<f32>, Vec<f32>, usize)> {
     let mut policy = ExportedPolicy::load(file)?;
     let cfg = eval_config(&crate::cmd_eval::env_config_of(&policy, file)?);
@@ -114,13 +114,11 @@ fn eval_episode(file: &Path, seed: u64) -> Result<(Vec<f32>, Vec<f32>, usize)> {
     Ok((rec.obs, rec.act, steps))
 }
 
-/// One evaluation episode in the simulator driven by the runtime (learner's forward pass):
-/// every observation and action.
+/// One evaluation episode in the simulator driven by the runtime (learner's forward pass;
+/// steering entries included): every observation and action.
 fn episode_reference(file: &Path, seed: u64) -> Result<(Vec<f32>, Vec<f32>, usize)> {
     let policy = ExportedPolicy::load(file)?;
-    let mut cfg = crate::cmd_eval::env_config_of(&policy, file)?;
-    cfg.termination.pit_entry = false;
-    cfg.obstacle_prob = 1.0;
+    let cfg = eval_config(&crate::cmd_eval::env_config_of(&policy, file)?);
     let mut env = HexapodEnv::new(cfg)?;
     let mut robot = SimRobot::new(&mut env, eval_episode_seed(seed, 0))?;
     let (exact, servo) = load_policy(file, robot.joint_ranges())?;
@@ -148,7 +146,7 @@ fn write_reference(
     write_f32(&dir.join("random_obs.f32"), &obs)?;
     write_f32(&dir.join("random_act.f32"), &act)?;
     let memory = policy.meta.history.is_some();
-    let (obs, act, steps) = match memory || policy.meta.act_dim != JOINTS {
+    let (obs, act, steps) = match memory {
         true => eval_episode(file, a.seed)?,
         false => episode_reference(file, a.seed)?,
     };

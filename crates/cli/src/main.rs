@@ -270,9 +270,9 @@ enum BenchCmd {
     },
     /// µs per control step of the robot runtime (policy → servo targets).
     Runtime {
-        /// Policy folder or file.
-        #[arg(long, default_value = "policies/walk")]
-        policy: PathBuf,
+        /// Policy folders or files, one row each.
+        #[arg(long, num_args = 1.., default_values = ["policies/walk", "policies/blind"])]
+        policy: Vec<PathBuf>,
         /// Control steps per actor.
         #[arg(long, default_value_t = 20_000)]
         steps: usize,

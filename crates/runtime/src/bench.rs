@@ -6,7 +6,8 @@ use crate::controller::Controller;
 use crate::robot::{Robot, JOINTS};
 use std::time::Instant;
 
-/// A robot whose sensors always read the same observation and whose servos accept anything.
+/// A robot whose sensors always read the same observation, whose gait stays put under any
+/// steering and whose servos accept anything.
 pub struct FixedRobot {
     /// The observation it reads.
     pub obs: Vec<f32>,
@@ -24,6 +25,10 @@ impl Robot for FixedRobot {
     fn sense(&mut self, obs: &mut [f32], centre: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
         obs.copy_from_slice(&self.obs);
         centre.fill(0.0);
+        Ok(())
+    }
+
+    fn steer(&mut self, _steering: &[f32], _centre: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
         Ok(())
     }
 

@@ -1,8 +1,12 @@
-//! The control step allocates nothing, refuses a tampered policy, and reports bad values as
+//! The control step allocates nothing (memoryless and history policies), refuses a tampered
+//! policy and one whose action width its metadata does not explain, and reports bad values as
 //! errors.
 
+use hexapod_nn::Activation;
+use hexapod_rl::{export_policy, ExportedPolicy};
 use hexapod_runtime::bench::FixedRobot;
 use hexapod_runtime::{Controller, Robot, StepError, JOINTS};
+use rand::SeedableRng;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::path::PathBuf;
@@ -31,22 +35,45 @@ fn walk() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../policies/walk/policy.safetensors")
 }
 
+fn blind() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../policies/blind/policy.safetensors")
+}
+
+fn temp_policy(tag: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("hexapod-runtime-{tag}-{}.safetensors", std::process::id()))
+}
+
 fn robot(c: &Controller) -> FixedRobot {
     FixedRobot { obs: (0..c.obs_dim()).map(|i| (i as f32 * 0.1).cos()).collect(), sent: 0 }
 }
 
-#[test]
-fn a_control_step_allocates_nothing() {
-    let mut c = Controller::load(&walk(), [[-3.0, 3.0]; JOINTS]).expect("walk policy");
+/// Allocations of 500 control steps after a first one (which may size lazily).
+fn allocations_of_500_steps(policy: &std::path::Path) -> usize {
+    let mut c = Controller::load(policy, [[-3.0, 3.0]; JOINTS]).expect("policy");
     let mut r = robot(&c);
     c.step(&mut r).expect("first step");
     let before = ALLOCS.with(Cell::get);
-    for _ in 0..500 {
+    for k in 0..500 {
+        if k == 250 {
+            c.reset();
+        }
         c.step(&mut r).expect("step");
     }
     let after = ALLOCS.with(Cell::get);
-    assert_eq!(after - before, 0, "allocations in 500 steps");
     assert_eq!(r.sent, 501);
+    after - before
+}
+
+#[test]
+fn a_control_step_allocates_nothing() {
+    assert_eq!(allocations_of_500_steps(&walk()), 0, "allocations in 500 steps");
+}
+
+#[test]
+fn a_history_policy_step_with_steering_allocates_nothing() {
+    let c = Controller::load(&blind(), [[-3.0, 3.0]; JOINTS]).expect("blind policy");
+    assert_eq!((c.obs_dim(), c.act_dim()), (95, 21), "one frame in, 18 residuals + 3 steering out");
+    assert_eq!(allocations_of_500_steps(&blind()), 0, "allocations in 500 steps");
 }
 
 #[test]
@@ -67,6 +94,9 @@ fn bad_values_are_errors_not_panics() {
         fn sense(&mut self, _: &mut [f32], _: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
             Err(std::io::Error::other("IMU timeout"))
         }
+        fn steer(&mut self, _: &[f32], _: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
+            Ok(())
+        }
         fn actuate(&mut self, _: &[f64; JOINTS], _: &[f32]) -> Result<(), Self::Error> {
             Ok(())
         }
@@ -80,9 +110,38 @@ fn a_tampered_policy_does_not_load() {
     let mut bytes = std::fs::read(walk()).expect("read");
     let n = bytes.len();
     bytes[n - 4] ^= 0x40;
-    let path = std::env::temp_dir().join(format!("hexapod-runtime-{}.safetensors", std::process::id()));
+    let path = temp_policy("tampered");
     std::fs::write(&path, &bytes).expect("write");
     let err = Controller::load(&path, [[-3.0, 3.0]; JOINTS]).err().expect("tampered");
     assert!(err.to_string().contains("checksum"), "{err}");
+    std::fs::remove_file(&path).ok();
+}
+
+#[test]
+fn an_action_width_the_metadata_does_not_explain_is_refused() {
+    const FIELD: &str = "extra.env.gait_prior.steer.enabled";
+    // 21 actions recorded without steering.
+    let p = ExportedPolicy::load(&blind()).expect("blind policy");
+    let mut meta = p.meta.clone();
+    meta.extra["env"]["gait_prior"]["steer"]["enabled"] = false.into();
+    let path = temp_policy("no-steer");
+    export_policy(&path, &meta, &p.actor, p.norm.as_ref()).expect("write");
+    let err = Controller::load(&path, [[-3.0, 3.0]; JOINTS]).err().expect("21 without steering");
+    let msg = err.to_string();
+    assert!(msg.contains(&path.display().to_string()) && msg.contains(FIELD), "{msg}");
+    assert!(msg.contains("act_dim 21"), "{msg}");
+    std::fs::remove_file(&path).ok();
+
+    // 19 actions, neither the servos alone nor with the steering entries.
+    let p = ExportedPolicy::load(&walk()).expect("walk policy");
+    let mut meta = p.meta.clone();
+    meta.act_dim = 19;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let actor = meta.actor.build(meta.obs_dim, 2 * 19, Activation::Identity, &mut rng).expect("actor");
+    let path = temp_policy("act19");
+    export_policy(&path, &meta, &actor, p.norm.as_ref()).expect("write");
+    let err = Controller::load(&path, [[-3.0, 3.0]; JOINTS]).err().expect("19 actions");
+    let msg = err.to_string();
+    assert!(msg.contains("act_dim 19") && msg.contains(FIELD), "{msg}");
     std::fs::remove_file(&path).ok();
 }

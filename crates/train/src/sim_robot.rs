@@ -1,9 +1,11 @@
 //! The simulator as a [`Robot`]: the runtime's control loop driving a [`HexapodEnv`], so that a
 //! simulated episode tests the loop the hardware runs.
 //!
-//! `sense` hands over the environment's observation and its action centre; `actuate` checks
-//! that the runtime's servo targets are exactly the environment's own mapping of the same
-//! action, then steps the environment with that action.
+//! `sense` hands over the environment's observation and its action centre; `steer` (a policy
+//! with steering entries) hands over the centre those entries move the gait to, the one the
+//! environment's step maps the residuals about; `actuate` checks that the runtime's servo
+//! targets are exactly the environment's own mapping of the same action, then steps the
+//! environment with that action.
 
 use crate::evaluate::trace_row;
 use hexapod_env::{EnvError, HexapodEnv};
@@ -66,11 +68,18 @@ impl Robot for SimRobot<'_> {
         Ok(())
     }
 
+    fn steer(&mut self, steering: &[f32], centre: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
+        *centre = self.env.action_centre_for(steering)?;
+        Ok(())
+    }
+
     fn actuate(&mut self, targets: &[f64; JOINTS], action: &[f32]) -> Result<(), Self::Error> {
         if self.done.is_some() {
             return Err(SimRobotError::Ended);
         }
-        let want = self.env.action_map().targets_about(&self.env.action_centre()?, action)?;
+        let (residuals, steering) = action.split_at(JOINTS.min(action.len()));
+        let centre = self.env.action_centre_for(steering)?;
+        let want = self.env.action_map().targets_about(&centre, residuals)?;
         if let Some(joint) = (0..JOINTS).find(|&j| want[j].to_bits() != targets[j].to_bits()) {
             return Err(SimRobotError::TargetMismatch { joint, runtime: targets[joint], env: want[joint] });
         }

@@ -1,68 +1,120 @@
-//! The runtime driving the simulator through the `Robot` trait gives the same episode as
-//! `hexapod eval` (the evaluator's episode loop), bit for bit.
+//! The runtime driving the simulator through the `Robot` trait gives the same episodes as
+//! `hexapod eval` (the evaluator's episode loop), bit for bit, for the shipped walk policy and
+//! for the shipped blind policy (a history actor with 3 steering entries) on two tasks; the
+//! robot's allocation-free actor, fed the same observations, stays within 1e-5 of the
+//! engine's actions.
 
-use hexapod_env::{EnvConfig, HexapodEnv};
-use hexapod_eval::{episode_metrics, EvalFile, MetricParams, Task};
+use hexapod_env::steer::STEER_DIMS;
+use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
+use hexapod_eval::{EvalFile, TraceRow};
 use hexapod_rl::ExportedPolicy;
-use hexapod_runtime::{load_policy, Actor, Controller, FlatActor, Robot, ServoMap};
-use hexapod_train::evaluate::{eval_episode_seed, obstacle_of, run_episode, PolicyController};
+use hexapod_runtime::{load_policy, Actor, Controller, FlatActor, Robot, ServoMap, JOINTS, STEERING};
+use hexapod_train::evaluate::{eval_config, eval_episode_seed, evaluate, PolicyController};
 use hexapod_train::sim_robot::SimRobot;
+use hexapod_train::sim_robot::SimRobotError;
 use std::path::PathBuf;
 
-fn walk() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../policies/walk/policy.safetensors")
+/// The base seed of the shipped policies' qualifying evaluations.
+const EVAL_SEED: u64 = 2_000_000_000;
+
+fn shipped(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../policies/{name}/policy.safetensors"))
 }
 
-/// The evaluator's config for the shipped walk policy (as `hexapod eval` builds it).
-fn eval_config(p: &ExportedPolicy) -> EnvConfig {
-    let mut cfg: EnvConfig = serde_json::from_value(p.meta.extra["env"].clone()).expect("env config");
-    cfg.termination.pit_entry = false;
-    cfg.obstacle_prob = 1.0;
-    cfg
+/// The config `hexapod eval --task <task>` hands the evaluator for a policy file
+/// (`cmd_eval::with_controller`): its recorded env, and on another task than its own that task's
+/// map and episode length. The evaluator then applies [`eval_config`].
+fn eval_env(p: &ExportedPolicy, task: TaskKind) -> EnvConfig {
+    let trained: EnvConfig = serde_json::from_value(p.meta.extra["env"].clone()).expect("env config");
+    match trained.task == task {
+        true => trained,
+        false => EnvConfig { task, terrain: None, episode_seconds: None, ..trained },
+    }
+}
+
+/// One runtime episode with the engine's actor, the flat actor acting on the same observations.
+struct RuntimeEpisode {
+    rows: Vec<TraceRow>,
+    fell: Option<bool>,
+    /// Largest |Δaction| between the flat actor and the engine.
+    worst: f32,
+}
+
+/// Drives `episodes` evaluation episodes through the runtime on one env and one controller, reset
+/// at each start as the evaluator resets its policy.
+fn runtime_episodes(name: &str, cfg: &EnvConfig, episodes: usize) -> Vec<RuntimeEpisode> {
+    let mut env = HexapodEnv::new(eval_config(cfg)).expect("env");
+    let ranges = SimRobot::new(&mut env, 0).expect("reset").joint_ranges();
+    let (exact, servo) = load_policy(&shipped(name), ranges).expect("runtime");
+    let mut flat = FlatActor::new(&exact);
+    let mut c = Controller::with_actor(exact, servo);
+    let mut a = vec![0.0f32; c.act_dim()];
+    let mut out = Vec::new();
+    for k in 0..episodes {
+        c.reset();
+        flat.reset();
+        let mut robot = SimRobot::new(&mut env, eval_episode_seed(EVAL_SEED, k)).expect("reset");
+        let mut worst = 0.0f32;
+        while robot.done.is_none() {
+            c.step(&mut robot).expect("control step");
+            let (obs, want, _) = c.last();
+            flat.act(obs, &mut a);
+            worst = want.iter().zip(&a).map(|(w, g)| (w - g).abs()).fold(worst, f32::max);
+        }
+        out.push(RuntimeEpisode { rows: robot.rows, fell: robot.done.map(|d| d.0), worst });
+    }
+    out
+}
+
+/// `hexapod eval`'s first `episodes` episodes of a shipped policy on `task`, and the same
+/// episodes driven through the runtime: equal row for row, and the evaluator's metrics equal the
+/// shipped qualifying evaluation `eval_file`.
+fn check(name: &str, task: TaskKind, episodes: usize, eval_file: &str) {
+    let mut policy = ExportedPolicy::load(&shipped(name)).expect("policy");
+    let cfg = eval_env(&policy, task);
+    let mut ctrl = PolicyController { policy: &mut policy, name: "policy".into() };
+    let (file, want) = evaluate(&cfg, &mut ctrl, EVAL_SEED, episodes).expect("eval");
+    let got = runtime_episodes(name, &cfg, episodes);
+    for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+        assert!(g.worst <= 1e-5, "{name} {task:?} episode {k}: flat actor differs by {}", g.worst);
+        assert_eq!(g.fell, Some(w.trace.fell), "{name} {task:?} episode {k}");
+        assert!(g.rows.len() > 100, "{name} {task:?} episode {k}: {} steps", g.rows.len());
+        assert!(g.rows == w.trace.rows, "{name} {task:?} episode {k}: the runtime's episode differs");
+    }
+    // With randomisation off (the default) the shipped policy still walks the episodes its
+    // qualifying evaluation recorded, to the last bit.
+    let dir = shipped(name).with_file_name(eval_file);
+    let shipped = EvalFile::read(&dir).expect("shipped eval");
+    assert_eq!(file.episodes[..], shipped.episodes[..episodes], "{name} {task:?}");
 }
 
 #[test]
 fn the_runtime_driving_the_sim_repeats_the_eval_episode() {
-    let seed = eval_episode_seed(2_000_000_000, 0);
-    let mut policy = ExportedPolicy::load(&walk()).expect("walk policy");
-    let cfg = eval_config(&policy);
-    let mut env = HexapodEnv::new(cfg.clone()).expect("env");
-    let name = policy.meta.algo.clone();
-    let want =
-        run_episode(&mut env, &mut PolicyController { policy: &mut policy, name }, seed).expect("episode");
+    check("walk", TaskKind::Walk, 1, "eval.json");
+}
 
-    let mut env = HexapodEnv::new(cfg).expect("env");
-    let mut robot = SimRobot::new(&mut env, seed).expect("reset");
-    let (exact, servo) = load_policy(&walk(), robot.joint_ranges()).expect("runtime");
-    let mut flat = FlatActor::new(&exact);
-    let mut c = Controller::with_actor(exact, servo);
-    let (mut a, mut worst) = ([0.0f32; 18], 0.0f32);
-    while robot.done.is_none() {
-        c.step(&mut robot).expect("control step");
-        // The robot's allocation-free actor on the same observation.
-        let (obs, want, _) = c.last();
-        flat.act(obs, &mut a);
-        worst = want.iter().zip(&a).map(|(w, g)| (w - g).abs()).fold(worst, f32::max);
-    }
-    assert!(worst <= 1e-5, "flat actor differs from the engine by {worst}");
-    assert_eq!(robot.done.map(|d| d.0), Some(want.trace.fell));
-    assert_eq!(robot.rows.len(), want.trace.rows.len());
-    assert!(robot.rows.len() > 100, "{} steps", robot.rows.len());
-    assert_eq!(robot.rows, want.trace.rows);
+#[test]
+fn the_runtime_runs_the_blind_policy_as_the_evaluator_on_avoid_pit() {
+    // Two episodes: the second starts after a reset, so a window left over from the first
+    // would change it.
+    check("blind", TaskKind::AvoidPit, 2, "eval_avoid-pit.json");
+}
 
-    // With randomisation off (the default) the shipped policy still walks the episode its
-    // qualifying evaluation recorded, to the last bit.
-    let shipped = EvalFile::read(&walk().with_file_name("eval.json")).expect("eval.json");
-    let obstacle = obstacle_of(&want.terrain);
-    let m = episode_metrics(&want.trace, &obstacle, Task::Walk, &MetricParams::default()).expect("metrics");
-    assert_eq!(m, shipped.episodes[0]);
+#[test]
+fn the_runtime_runs_the_blind_policy_as_the_evaluator_on_walk() {
+    check("blind", TaskKind::Walk, 1, "eval_walk.json");
+}
+
+#[test]
+fn the_runtime_names_as_many_steering_entries_as_the_env() {
+    assert_eq!(STEERING, STEER_DIMS);
 }
 
 #[test]
 fn a_servo_map_of_other_scales_is_caught_by_the_sim() {
-    let seed = eval_episode_seed(2_000_000_000, 0);
-    let policy = ExportedPolicy::load(&walk()).expect("walk policy");
-    let mut env = HexapodEnv::new(eval_config(&policy)).expect("env");
+    let seed = eval_episode_seed(EVAL_SEED, 0);
+    let policy = ExportedPolicy::load(&shipped("walk")).expect("walk policy");
+    let mut env = HexapodEnv::new(eval_config(&eval_env(&policy, TaskKind::Walk))).expect("env");
     let mut robot = SimRobot::new(&mut env, seed).expect("reset");
     let mut c = Controller::with_actor(
         FlatActor::new(&policy),
@@ -77,4 +129,37 @@ fn a_servo_map_of_other_scales_is_caught_by_the_sim() {
         }
     }
     assert!(caught, "a wrong coxa scale went unnoticed for 50 steps");
+}
+
+/// The simulator with a driver's likely slip: steering entries that never move the centre the
+/// residuals ride on (the sensed one stays).
+struct StaleCentre<'a>(SimRobot<'a>);
+
+impl Robot for StaleCentre<'_> {
+    type Error = SimRobotError;
+    fn joint_ranges(&self) -> [[f64; 2]; JOINTS] {
+        self.0.joint_ranges()
+    }
+    fn sense(&mut self, obs: &mut [f32], centre: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
+        self.0.sense(obs, centre)
+    }
+    fn steer(&mut self, _: &[f32], _: &mut [f64; JOINTS]) -> Result<(), Self::Error> {
+        Ok(())
+    }
+    fn actuate(&mut self, targets: &[f64; JOINTS], action: &[f32]) -> Result<(), Self::Error> {
+        self.0.actuate(targets, action)
+    }
+}
+
+#[test]
+fn a_centre_the_steering_did_not_move_is_caught_by_the_sim() {
+    let policy = ExportedPolicy::load(&shipped("blind")).expect("blind policy");
+    let mut env = HexapodEnv::new(eval_config(&eval_env(&policy, TaskKind::Walk))).expect("env");
+    let robot = SimRobot::new(&mut env, eval_episode_seed(EVAL_SEED, 0)).expect("reset");
+    let mut robot = StaleCentre(robot);
+    let (exact, servo) = load_policy(&shipped("blind"), robot.joint_ranges()).expect("runtime");
+    let mut c = Controller::with_actor(FlatActor::new(&exact), servo);
+    // The first action's steering entries already move the gait off the sensed centre.
+    let e = c.step(&mut robot).expect_err("a stale centre went unnoticed").to_string();
+    assert!(e.contains("runtime target"), "{e}");
 }
