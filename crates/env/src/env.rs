@@ -374,7 +374,9 @@ impl HexapodEnv {
         let [forward, lateral] = heading_vel;
         let pos = sim.torso_pos();
         let dir = match self.cfg.velocity {
-            VelocityMode::Detour => detour_direction([pos[0], pos[1]], ep.goal, &self.discs(), &self.cfg.detour),
+            VelocityMode::Detour => {
+                detour_direction([pos[0], pos[1]], ep.goal, &self.discs(), &self.cfg.detour)
+            }
             _ => {
                 let b = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
                 [b.cos(), b.sin()]
