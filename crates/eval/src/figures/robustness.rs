@@ -71,7 +71,7 @@ impl RobustnessFigure {
         let rows = self.runs.first().map_or(&[][..], |(_, r)| &r.rows[..]);
         rows.iter()
             .map(|c| match c.magnitude {
-                m if m == 0.0 => c.perturbation.clone(),
+                0.0 => c.perturbation.clone(),
                 m => format!("{} ×{m}", c.perturbation),
             })
             .collect()
