@@ -47,6 +47,10 @@ fn bad_input_gives_one_line_errors_and_no_partial_files() {
         d.join("run").to_str().unwrap_or_default(),
     ]);
     assert_clean_error(&out, "total_stepz");
+    // A folder where a policy file is expected: the cause is printed once.
+    let out = hexapod(&["policy", "check", d.to_str().unwrap_or_default()]);
+    assert_clean_error(&out, "Is a directory");
+    assert_eq!(String::from_utf8_lossy(&out.stderr).matches("Is a directory").count(), 1);
     assert!(!d.join("run").exists(), "a rejected config must not create the run folder");
     let entries: Vec<_> =
         std::fs::read_dir(&d).expect("dir").filter_map(|e| e.ok()).map(|e| e.file_name()).collect();

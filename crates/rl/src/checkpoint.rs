@@ -18,13 +18,14 @@ use std::path::{Path, PathBuf};
 /// Checkpoint failure, naming the file or tensor.
 #[derive(Debug, thiserror::Error)]
 pub enum CheckpointError {
-    /// File system error.
-    #[error("{path}: {source}")]
+    /// File system error. The cause is part of the message and not a `source`, so that an
+    /// error chain printed in full does not repeat it.
+    #[error("{path}: {cause}")]
     Io {
         /// File.
         path: PathBuf,
         /// Cause.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// The data of a tensor extends beyond the end of the file.
     #[error("truncated checkpoint: tensor `{name}` needs {needed} bytes of data, file has {available}")]
@@ -171,7 +172,7 @@ impl TensorWriter {
         let mut tmp = path.as_os_str().to_owned();
         tmp.push(".tmp");
         let tmp = PathBuf::from(tmp);
-        let io = |source, p: &Path| CheckpointError::Io { path: p.to_path_buf(), source };
+        let io = |cause, p: &Path| CheckpointError::Io { path: p.to_path_buf(), cause };
         let mut f = std::fs::File::create(&tmp).map_err(|e| io(e, &tmp))?;
         f.write_all(&bytes).and_then(|_| f.sync_all()).map_err(|e| io(e, &tmp))?;
         std::fs::rename(&tmp, path).map_err(|e| io(e, path))
@@ -209,7 +210,7 @@ pub struct TensorReader<'a> {
 
 /// Reads a whole file.
 pub fn read_file(path: &Path) -> Result<Vec<u8>, CheckpointError> {
-    std::fs::read(path).map_err(|source| CheckpointError::Io { path: path.to_path_buf(), source })
+    std::fs::read(path).map_err(|cause| CheckpointError::Io { path: path.to_path_buf(), cause })
 }
 
 fn contents_digest(st: &SafeTensors<'_>, metadata: &HashMap<String, String>) -> String {
