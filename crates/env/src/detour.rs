@@ -12,6 +12,7 @@
 //! before the body can have felt anything the reward is the `goal` reward: it never asks the
 //! blind actor to react to what it cannot sense.
 
+use hexapod_sim::attitude::wrap_angle;
 use serde::{Deserialize, Serialize};
 
 /// Settings of the detour direction (`[env.detour]`, used with `velocity = "detour"`).
@@ -43,12 +44,17 @@ pub struct Disc {
 }
 
 /// Unit reference direction (world x, y) from `pos` towards `goal` around the felt obstacles.
-pub fn detour_direction(pos: [f64; 2], goal: [f64; 2], discs: &[Disc], cfg: &DetourConfig) -> [f64; 2] {
+pub fn detour_direction(
+    pos: [f64; 2],
+    goal: [f64; 2],
+    discs: impl IntoIterator<Item = Disc>,
+    cfg: &DetourConfig,
+) -> [f64; 2] {
     let (gx, gy) = (goal[0] - pos[0], goal[1] - pos[1]);
     let goal_dist = gx.hypot(gy).max(1e-9);
     let goal_bearing = gy.atan2(gx);
     let blocking = discs
-        .iter()
+        .into_iter()
         .filter_map(|o| {
             let (dx, dy) = (o.centre[0] - pos[0], o.centre[1] - pos[1]);
             let d = dx.hypot(dy);
@@ -62,21 +68,10 @@ pub fn detour_direction(pos: [f64; 2], goal: [f64; 2], discs: &[Disc], cfg: &Det
         .min_by(|a, b| a.0.total_cmp(&b.0));
     let Some((d, alpha, grown)) = blocking else { return [gx / goal_dist, gy / goal_dist] };
     let half = if d > grown { (grown / d).asin() } else { std::f64::consts::FRAC_PI_2 };
-    let off = |a: f64| wrap(a - goal_bearing).abs();
+    let off = |a: f64| wrap_angle(a - goal_bearing).abs();
     let (left, right) = (alpha + half, alpha - half);
     let dir = if off(left) <= off(right) { left } else { right };
     [dir.cos(), dir.sin()]
-}
-
-/// Angle wrapped to (−π, π].
-fn wrap(a: f64) -> f64 {
-    let t = std::f64::consts::TAU;
-    let w = a.rem_euclid(t);
-    if w > std::f64::consts::PI {
-        w - t
-    } else {
-        w
-    }
 }
 
 #[cfg(test)]
@@ -92,16 +87,16 @@ mod tests {
 
     #[test]
     fn without_a_felt_blocking_obstacle_it_is_the_goal_bearing() {
-        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[], &CFG), [1.0, 0.0]);
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, [], &CFG), [1.0, 0.0]);
         // Ahead on the line but not yet felt (1.6 m away, footprint 0.6 m, notice 0.3 m).
         let far = Disc { centre: [1.6, 0.0], radius: 0.6 };
-        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[far], &CFG), [1.0, 0.0]);
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, [far], &CFG), [1.0, 0.0]);
         // Felt (0.93 < 0.95 m) but beside the way: 0.88 m off the line, grown radius 0.85 m.
         let beside = Disc { centre: [0.3, 0.88], radius: 0.65 };
-        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[beside], &CFG), [1.0, 0.0]);
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, [beside], &CFG), [1.0, 0.0]);
         // Felt, but already behind.
         let behind = Disc { centre: [-0.5, 0.1], radius: 0.6 };
-        assert_eq!(detour_direction([0.0, 0.0], GOAL, &[behind], &CFG), [1.0, 0.0]);
+        assert_eq!(detour_direction([0.0, 0.0], GOAL, [behind], &CFG), [1.0, 0.0]);
     }
 
     #[test]
@@ -109,25 +104,25 @@ mod tests {
         // Centre 0.75 m ahead and 0.1 m to the left: felt (0.757 < 0.9), grown radius 0.8 > d,
         // so the direction runs along its edge, on the right (away from the centre's side).
         let o = Disc { centre: [0.75, 0.1], radius: 0.6 };
-        let a = angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG));
+        let a = angle(detour_direction([0.0, 0.0], GOAL, [o], &CFG));
         let alpha = 0.1f64.atan2(0.75);
         assert!((a - (alpha - std::f64::consts::FRAC_PI_2)).abs() < 1e-12, "{a}");
         // From 0.78 m (felt: < 0.85) a 0.55-m footprint's grown disc (0.75 m) is seen under
         // ±asin(0.75/0.78).
         let o = Disc { centre: [0.78, -0.0], radius: 0.55 };
-        let a = angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG));
+        let a = angle(detour_direction([0.0, 0.0], GOAL, [o], &CFG));
         assert!((a.abs() - (0.75f64 / 0.78).asin()).abs() < 1e-12, "{a}");
         // A centre to the right sends it left.
         let o = Disc { centre: [0.7, -0.2], radius: 0.6 };
-        assert!(angle(detour_direction([0.0, 0.0], GOAL, &[o], &CFG)) > 0.5);
+        assert!(angle(detour_direction([0.0, 0.0], GOAL, [o], &CFG)) > 0.5);
     }
 
     #[test]
     fn the_nearest_felt_obstacle_decides() {
         let near = Disc { centre: [0.7, 0.1], radius: 0.6 };
         let next = Disc { centre: [0.75, -0.1], radius: 0.6 };
-        let both = detour_direction([0.0, 0.0], GOAL, &[next, near], &CFG);
-        assert_eq!(both, detour_direction([0.0, 0.0], GOAL, &[near], &CFG));
+        let both = detour_direction([0.0, 0.0], GOAL, [next, near], &CFG);
+        assert_eq!(both, detour_direction([0.0, 0.0], GOAL, [near], &CFG));
         assert!((both[0].hypot(both[1]) - 1.0).abs() < 1e-12);
     }
 }

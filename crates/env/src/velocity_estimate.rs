@@ -12,6 +12,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use hexapod_sim::attitude::cross;
 use hexapod_sim::kinematics::foot_position;
 use hexapod_sim::robot::RobotSpec;
 
@@ -47,11 +48,7 @@ pub fn stance_velocity(
     let mut n = 0.0;
     for i in (0..6).filter(|&i| stance[i]) {
         let (p, q) = (feet[i], prev_feet[i]);
-        let w_x_p = [
-            gyro[1] * p[2] - gyro[2] * p[1],
-            gyro[2] * p[0] - gyro[0] * p[2],
-            gyro[0] * p[1] - gyro[1] * p[0],
-        ];
+        let w_x_p = cross(gyro, p);
         for k in 0..3 {
             sum[k] -= w_x_p[k] + (p[k] - q[k]) / dt;
         }

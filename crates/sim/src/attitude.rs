@@ -41,7 +41,8 @@ pub fn body_to_world(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
     world_to_body([q[0], -q[1], -q[2], -q[3]], v)
 }
 
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+/// Cross product a × b.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 

@@ -15,10 +15,10 @@ impl HexapodEnv {
         fell || diverged || (self.cfg.termination.pit_entry && in_pit)
     }
 
-    /// Every obstacle's footprint (pit with approach ring, hill base).
-    fn discs(&self) -> Vec<Disc> {
+    /// Every obstacle's footprint (pit with approach ring, hill base), without allocating.
+    fn discs(&self) -> impl Iterator<Item = Disc> + '_ {
         let obs = &self.terrain.obstacles;
-        obs.iter().map(|o| Disc { centre: o.centre_m(), radius: o.footprint_radius_m() }).collect()
+        obs.iter().map(|o| Disc { centre: o.centre_m(), radius: o.footprint_radius_m() })
     }
 
     /// Torso height above the terrain under it [m].
@@ -44,24 +44,18 @@ impl HexapodEnv {
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let [forward, lateral] = heading_vel;
         let pos = sim.torso_pos();
-        let dir = match self.cfg.velocity {
-            VelocityMode::Detour => {
-                detour_direction([pos[0], pos[1]], ep.goal, &self.discs(), &self.cfg.detour)
-            }
-            _ => {
+        // v of eq. 15, the heading eq. 16 is taken against, and the lateral velocity.
+        let (v, heading_ref, lateral) = match self.cfg.velocity {
+            VelocityMode::Forward => (forward, ep.yaw0, lateral),
+            VelocityMode::Horizontal => (vx.hypot(vy), ep.yaw0, lateral),
+            VelocityMode::Goal => {
                 let b = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
-                [b.cos(), b.sin()]
+                (vx * b.cos() + vy * b.sin(), b, lateral)
             }
-        };
-        let v = match self.cfg.velocity {
-            VelocityMode::Forward => forward,
-            VelocityMode::Horizontal => vx.hypot(vy),
-            VelocityMode::Goal | VelocityMode::Detour => vx * dir[0] + vy * dir[1],
-        };
-        let (heading_ref, lateral) = match self.cfg.velocity {
-            VelocityMode::Goal => (dir[1].atan2(dir[0]), lateral),
-            VelocityMode::Detour => (dir[1].atan2(dir[0]), vy * dir[0] - vx * dir[1]),
-            _ => (ep.yaw0, lateral),
+            VelocityMode::Detour => {
+                let d = detour_direction([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
+                (vx * d[0] + vy * d[1], d[1].atan2(d[0]), vy * d[0] - vx * d[1])
+            }
         };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
         let joint_vel = sim.joint_velocities();
