@@ -3,10 +3,12 @@
 
 use anyhow::{Context, Result};
 use hexapod_nn::gemm::{set_kernel, Kernel};
+use hexapod_nn::simd::Elementwise;
 use serde_json::Value;
 
 /// Runs the benchmark; `kernel` by name (default: detected), `compare` adds
-/// `kernel_comparison` (the detected kernel against `matrixmultiply`, ~`seconds` each).
+/// `kernel_comparison` (the detected kernel against `matrixmultiply`, ~`seconds` each) and
+/// `elementwise_comparison` (the element-wise loops' AVX2 build against the baseline).
 pub fn run(threads: usize, seconds: f64, kernel: Option<&str>, compare: bool) -> Result<Value> {
     if let Some(name) = kernel {
         set_kernel(Kernel::from_name(name).context("--kernel")?)?;
@@ -19,6 +21,10 @@ pub fn run(threads: usize, seconds: f64, kernel: Option<&str>, compare: bool) ->
         }
         let rates = hexapod_rl::compare_kernels(threads, seconds * kernels.len() as f64, &kernels)?;
         v["kernel_comparison"] = serde_json::to_value(rates)?;
+        let builds = [Elementwise::detect(), Elementwise::Baseline];
+        let builds = if builds[0] == builds[1] { &builds[..1] } else { &builds[..] };
+        let rates = hexapod_rl::compare_elementwise(threads, seconds * builds.len() as f64, builds)?;
+        v["elementwise_comparison"] = serde_json::to_value(rates)?;
     }
     Ok(v)
 }

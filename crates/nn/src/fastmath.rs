@@ -11,11 +11,22 @@
 #[inline(always)]
 pub fn exp(x: f32) -> f32 {
     let x = x.clamp(-87.0, 88.0);
-    let n = (x * std::f32::consts::LOG2_E).round_ties_even();
+    let n = round_ties_even_small(x * std::f32::consts::LOG2_E);
     let r = x - n * 0.693_145_75 - n * 1.428_606_8e-6;
     let p = 1.0
         + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
     p * f32::from_bits(((n as i32 + 127) as u32) << 23)
+}
+
+/// `x` rounded to the nearest integer, ties to even, for `|x| < 2²²`: adding and taking away
+/// 1.5·2²³ leaves no fraction bits (the default rounding mode does the rounding). Equal to
+/// `f32::round_ties_even` in that range (up to the sign of a zero result, which `exp` does
+/// not see: `n` only enters as `n as i32` and through `n·ln 2`), and two additions on every target, whereas the x86-64
+/// baseline has no rounding instruction (`round_ties_even` is a call to `rintf` there).
+#[inline(always)]
+pub fn round_ties_even_small(x: f32) -> f32 {
+    const MAGIC: f32 = 12_582_912.0; // 1.5 · 2²³
+    (x + MAGIC) - MAGIC
 }
 
 /// `tanh x`.
@@ -39,6 +50,23 @@ pub fn ln_1p_unit(x: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn magic_rounding_equals_round_ties_even() {
+        let mut x = -200.0f32;
+        while x <= 200.0 {
+            for v in [x, x + 0.5, x - 0.5, x + 0.499_999_97, x + 0.500_000_03] {
+                assert_eq!(round_ties_even_small(v), v.round_ties_even(), "at {v}");
+            }
+            x += 0.25;
+        }
+        for bits in (0..u32::MAX).step_by(4099) {
+            let v = f32::from_bits(bits);
+            if v.abs() < 4_194_304.0 {
+                assert_eq!(round_ties_even_small(v), v.round_ties_even(), "at {v:e}");
+            }
+        }
+    }
 
     #[test]
     fn match_std_on_a_grid() {

@@ -7,6 +7,7 @@
 //! * [`network`]: a network owning its parameters, plain or branched (the paper's Fig. 7 actor).
 //! * [`optim`]: fused Adam, Polyak averaging, gradient-norm clipping.
 //! * [`fastmath`]: vectorisable `exp`, `tanh`, `ln(1 + x)` for the policy head.
+//! * [`simd`]: the element-wise loops built for the baseline and for AVX2, chosen at run time.
 //! * [`tanh_gaussian`]: the reparameterised tanh-squashed Gaussian with its log-prob.
 //!
 //! All buffers are allocated once per maximum batch size ([`Network::cache`]); forward and
@@ -22,6 +23,7 @@ pub mod gemm;
 pub mod mlp;
 pub mod network;
 pub mod optim;
+pub mod simd;
 pub mod tanh_gaussian;
 
 pub use activation::Activation;

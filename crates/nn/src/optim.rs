@@ -9,6 +9,8 @@
 //!
 //! Inside a multi-thread [`crate::Threads`] pool both loops are split into one chunk per thread.
 
+use crate::simd::elementwise;
+
 /// Adam hyperparameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdamConfig {
@@ -60,13 +62,8 @@ impl Adam {
         let bc2 = 1.0 - (b2 as f64).powi(self.t as i32);
         let step = (lr as f64 / bc1) as f32;
         let inv_sqrt_bc2 = (1.0 / bc2.sqrt()) as f32;
-        let kernel = |(((p, g), m), v): AdamChunk<'_>| {
-            for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
-                *m = b1 * *m + (1.0 - b1) * g;
-                *v = b2 * *v + (1.0 - b2) * g * g;
-                *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
-            }
-        };
+        let coefs = [b1, b2, step, inv_sqrt_bc2, eps];
+        let kernel = |(((p, g), m), v): AdamChunk<'_>| adam_chunk(p, g, m, v, coefs);
         let chunk = par_chunk(params.len());
         if chunk < params.len() {
             use rayon::prelude::*;
@@ -76,6 +73,25 @@ impl Adam {
             kernel((((params, grads), &mut self.m[..]), &mut self.v[..]));
         }
     }
+}
+
+elementwise! {
+/// Adam's update on one chunk; `c` = [β₁, β₂, lr/(1−β₁ᵗ), 1/√(1−β₂ᵗ), ε].
+fn adam_chunk(p: &mut [f32], g: &[f32], m: &mut [f32], v: &mut [f32], c: [f32; 5]) {
+    let [b1, b2, step, inv_sqrt_bc2, eps] = c;
+    for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+        *m = b1 * *m + (1.0 - b1) * g;
+        *v = b2 * *v + (1.0 - b2) * g * g;
+        *p -= step * *m / (v.sqrt() * inv_sqrt_bc2 + eps);
+    }
+}
+}
+
+elementwise! {
+/// `t ← t + τ(s − t)` on one chunk.
+fn polyak_chunk(t: &mut [f32], s: &[f32], tau: f32) {
+    t.iter_mut().zip(s).for_each(|(t, &s)| *t += tau * (s - *t));
+}
 }
 
 /// Chunk length that splits `len` elements across the current rayon pool (`len` itself when
@@ -92,7 +108,7 @@ fn par_chunk(len: usize) -> usize {
 /// Soft target update `target ← τ·source + (1−τ)·target`.
 pub fn polyak(target: &mut [f32], source: &[f32], tau: f32) {
     assert_eq!(target.len(), source.len(), "polyak: length mismatch");
-    let kernel = |(t, s): (&mut [f32], &[f32])| t.iter_mut().zip(s).for_each(|(t, &s)| *t += tau * (s - *t));
+    let kernel = |(t, s): (&mut [f32], &[f32])| polyak_chunk(t, s, tau);
     let chunk = par_chunk(target.len());
     if chunk < target.len() {
         use rayon::prelude::*;

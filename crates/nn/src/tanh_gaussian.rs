@@ -15,6 +15,7 @@
 //! `∂L/∂h = ∂L/∂ℓ · ½(ℓ_max − ℓ_min)(1 − tanh² h)`.
 
 use crate::fastmath;
+use crate::simd::elementwise;
 
 /// Lower bound of the log-std.
 pub const LOG_STD_MIN: f32 = -5.0;
@@ -69,6 +70,7 @@ pub fn sample_row(head: &[f32], eps: &[f32], a: &mut [f32]) -> f32 {
     logp
 }
 
+elementwise! {
 /// [`sample_row`] that also stores `σ` and `∂ℓ/∂h` for [`backward_row_aux`].
 pub fn sample_row_aux(head: &[f32], eps: &[f32], a: &mut [f32], aux: RowAux<'_>) -> f32 {
     let d = a.len();
@@ -86,7 +88,9 @@ pub fn sample_row_aux(head: &[f32], eps: &[f32], a: &mut [f32], aux: RowAux<'_>)
     }
     terms.iter().sum()
 }
+}
 
+elementwise! {
 /// Backward of [`sample_row_aux`] without transcendental functions.
 pub fn backward_row_aux(
     eps: &[f32],
@@ -104,6 +108,7 @@ pub fn backward_row_aux(
         d_mu[j] = g_u;
         d_h[j] = (g_u * std[j] * eps[j] - g_p) * dls_dh[j];
     }
+}
 }
 
 /// Backward of [`sample_row`] (allocating; the learner uses [`backward_row_aux`]): writes `∂L/∂head` (`[∂μ ‖ ∂h]`) from `g_a` (length d) and `g_p`.

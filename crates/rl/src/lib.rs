@@ -61,7 +61,7 @@ pub mod sac;
 pub mod seal;
 pub mod td3;
 
-pub use bench::{bench_learner, compare_kernels, LearnerBench};
+pub use bench::{bench_learner, compare_elementwise, compare_kernels, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};

@@ -2,6 +2,9 @@
 //! a file without a checksum is refused with the command that adds one, and sealing an old
 //! file leaves every tensor byte as it was.
 
+// An actor branch is a list of column ranges; a one-range branch is meant.
+#![allow(clippy::single_range_in_vec_init)]
+
 use hexapod_rl::checkpoint::{CheckpointError, TensorReader};
 use hexapod_rl::checksum::CHECKSUM_KEY;
 use hexapod_rl::seal::seal_file;

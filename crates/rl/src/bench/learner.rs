@@ -13,6 +13,7 @@ use crate::nets::{paper_critic_hidden, ActorArch};
 use crate::replay::Batch;
 use crate::{RlError, Sac, SacConfig};
 use hexapod_nn::gemm::{active_kernel, record_shapes, set_kernel, GemmShape, Kernel};
+use hexapod_nn::simd::{active_elementwise, set_elementwise, Elementwise};
 use hexapod_nn::Threads;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -33,6 +34,8 @@ pub struct LearnerBench {
     pub kernel: String,
     /// Kernels this CPU runs.
     pub kernels_available: Vec<String>,
+    /// Build of the element-wise loops (bias, activations, Adam, Polyak, the policy head).
+    pub elementwise: String,
     /// Threads used.
     pub threads: usize,
     /// Batch size.
@@ -62,6 +65,17 @@ pub struct LearnerBench {
     /// Updates per second of process CPU time divided by `threads` (Linux `/proc`, 10 ms
     /// ticks); with more than one thread idle workers make it approximate.
     pub cpu_grad_steps_per_s: Option<f64>,
+}
+
+/// One build of the element-wise loops' update rate in an interleaved comparison.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ElementwiseRate {
+    /// Build name (`avx2`, `baseline`).
+    pub elementwise: String,
+    /// Median gradient steps/s over its windows (on the comparison's clock).
+    pub grad_steps_per_s: f64,
+    /// Slowest and fastest window [steps/s].
+    pub min_max: (f64, f64),
 }
 
 /// One kernel's update rate in an interleaved comparison.
@@ -217,6 +231,7 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
         cpu_model: cpu_model(),
         kernel: active_kernel().name().into(),
         kernels_available: Kernel::available().iter().map(|k| k.name().to_string()).collect(),
+        elementwise: active_elementwise().name().into(),
         threads: pool.count(),
         batch: 256,
         clock,
@@ -238,28 +253,72 @@ pub fn bench_learner(threads: usize, seconds: f64) -> Result<LearnerBench, RlErr
 /// about `seconds` in all (neighbouring processes slow every kernel alike), on `threads`.
 /// The active kernel is restored afterwards.
 pub fn compare_kernels(threads: usize, seconds: f64, kernels: &[Kernel]) -> Result<Vec<KernelRate>, RlError> {
-    let mut sac = paper_sac(threads)?;
-    let b = batches();
-    let clock = Clock::for_threads(threads);
     let chosen = active_kernel();
-    let mut rates = vec![Vec::new(); kernels.len()];
-    let (t0, mut step) = (Instant::now(), 0);
-    while t0.elapsed().as_secs_f64() < seconds || rates[0].len() < 3 {
-        for (i, &k) in kernels.iter().enumerate() {
-            set_kernel(k).map_err(|e| RlError::Config(e.to_string()))?;
-            sac.update(&b[step % b.len()]);
-            let (c, _, n) = window(&mut sac, &b, step, 0.25, clock);
-            step += n + 1;
-            rates[i].push(1.0 / c);
-        }
-    }
+    let rates = interleave(threads, seconds, kernels.len(), |i| {
+        set_kernel(kernels[i]).map_err(|e| RlError::Config(e.to_string()))
+    });
     set_kernel(chosen).map_err(|e| RlError::Config(e.to_string()))?;
     Ok(kernels
         .iter()
-        .zip(rates.iter_mut())
-        .map(|(k, r)| {
+        .zip(rates?)
+        .map(|(k, (m, min_max))| KernelRate { kernel: k.name().into(), grad_steps_per_s: m, min_max })
+        .collect())
+}
+
+/// As [`compare_kernels`], for the builds of the element-wise loops (the active kernel
+/// throughout). The active build is restored afterwards.
+pub fn compare_elementwise(
+    threads: usize,
+    seconds: f64,
+    builds: &[Elementwise],
+) -> Result<Vec<ElementwiseRate>, RlError> {
+    let chosen = active_elementwise();
+    let rates = interleave(threads, seconds, builds.len(), |i| {
+        set_elementwise(builds[i]);
+        Ok(())
+    });
+    set_elementwise(chosen);
+    Ok(builds
+        .iter()
+        .zip(rates?)
+        .map(|(b, (m, min_max))| ElementwiseRate {
+            elementwise: b.name().into(),
+            grad_steps_per_s: m,
+            min_max,
+        })
+        .collect())
+}
+
+/// Median and (slowest, fastest) window of one variant [steps/s].
+type Spread = (f64, (f64, f64));
+
+/// Median and (min, max) gradient steps/s of `n` variants, `select(i)` switching to the
+/// i-th before each of its ~0.25 s windows, round-robin for about `seconds`.
+fn interleave(
+    threads: usize,
+    seconds: f64,
+    n: usize,
+    mut select: impl FnMut(usize) -> Result<(), RlError>,
+) -> Result<Vec<Spread>, RlError> {
+    let mut sac = paper_sac(threads)?;
+    let b = batches();
+    let clock = Clock::for_threads(threads);
+    let mut rates = vec![Vec::new(); n];
+    let (t0, mut step) = (Instant::now(), 0);
+    while n > 0 && (t0.elapsed().as_secs_f64() < seconds || rates[0].len() < 3) {
+        for (i, r) in rates.iter_mut().enumerate() {
+            select(i)?;
+            sac.update(&b[step % b.len()]);
+            let (c, _, k) = window(&mut sac, &b, step, 0.25, clock);
+            step += k + 1;
+            r.push(1.0 / c);
+        }
+    }
+    Ok(rates
+        .iter_mut()
+        .map(|r| {
             let m = median(r);
-            KernelRate { kernel: k.name().into(), grad_steps_per_s: m, min_max: (r[0], r[r.len() - 1]) }
+            (m, (r[0], r[r.len() - 1]))
         })
         .collect())
 }

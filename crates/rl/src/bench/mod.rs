@@ -8,6 +8,6 @@ mod learner;
 pub use clock::{process_cpu_seconds, thread_cpu_seconds, Clock};
 pub use floor::{cpu_model, machine_floor, Floor, FloorCandidate};
 pub use learner::{
-    bench_learner, compare_kernels, sac_update_shapes, time_shapes, update_rate, KernelRate, LearnerBench,
-    UpdateRate, BENCH_ACT_DIM, BENCH_OBS_DIM,
+    bench_learner, compare_elementwise, compare_kernels, sac_update_shapes, time_shapes, update_rate,
+    ElementwiseRate, KernelRate, LearnerBench, UpdateRate, BENCH_ACT_DIM, BENCH_OBS_DIM,
 };
