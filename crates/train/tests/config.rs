@@ -22,7 +22,7 @@ fn every_config_in_configs_parses_and_validates() {
             n += 1;
         }
     }
-    assert_eq!(n, 32, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, the shipped walk and pit recipes, the blind all-terrain recipe, its continuation with the stall term (shipped) and its fine-tune under randomisation");
+    assert_eq!(n, 33, "3 algorithms × 3 tasks × (full, quick), SAC with the gait prior on each task, with the pit reflex, the 3 algorithms with the reflex on the short-step gait, PPO and TD3 in the slope prior setup, the shipped walk and pit recipes, the blind all-terrain recipe, its continuation with the stall term (archived), its fine-tune under randomisation and its full run under randomisation");
 }
 
 fn err(text: &str) -> String {
