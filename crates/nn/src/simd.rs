@@ -4,7 +4,7 @@
 //!
 //! Why: the binary is built for the x86-64 baseline (see `.cargo/config.toml`), where these
 //! loops vectorise with SSE2 only (4 lanes, and `round` becomes a call to `rintf`); they were
-//! ≈ 12 % of the blind learner's update in a profile (docs/speed-kernels.md). AVX2 gives 8
+//! ≈ 14 % of the blind learner's update in a profile (docs/speed-kernels.md). AVX2 gives 8
 //! lanes and `vroundps`.
 //!
 //! Numerics: both versions perform the same IEEE operations in the same order on each
