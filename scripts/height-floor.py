@@ -37,7 +37,7 @@ def side_estimate(pts, x):
 
 
 def interpolation_floor(path, legs):
-    """Error of the foothold interpolation of crates/env/src/terrain_follow.rs from `legs`' footholds.
+    """Error of the foothold interpolation of crates/gait/src/terrain_follow.rs from `legs`' footholds.
 
     A foot stands when it moved < 1.5 mm since the last step; the walk runs along +x.
     """

@@ -171,7 +171,7 @@ pub struct EnvConfig {
     pub action: ActionConfig,
     /// Termination.
     pub termination: TerminationConfig,
-    /// Optional tripod-gait prior for the action (not in the paper; off by default; `gait_prior.rs`).
+    /// Optional tripod-gait prior for the action (not in the paper; off by default; `crates/gait/src/prior.rs`).
     pub gait_prior: GaitPriorConfig,
     /// Domain randomisation (`randomize.rs`), all off by default; left out of the written
     /// config while off, so configs and policies from before it read and write unchanged.

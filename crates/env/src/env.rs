@@ -1,5 +1,6 @@
 //! One JetHexa environment: reset on a freshly drawn terrain, step at the control rate.
 
+use hexapod_gait::{Feet, GaitDriver};
 use hexapod_sim::attitude::{relative_to_heading, rpy};
 use hexapod_sim::kinematics::neutral_pose;
 use hexapod_sim::mjcf::PhysicsOptions;
@@ -12,15 +13,13 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::action::ActionMap;
 use crate::config::EnvConfig;
-use crate::gait_prior::GaitPrior;
 use crate::obs::{add_noise, write_obs, ObsLayout, Proprio};
 use crate::privileged::{write_privileged, BodyState, PRIVILEGED_DIM};
 use crate::randomize::Randomizer;
 use crate::reflex::{Reflex, REFLEX_OBS};
-use crate::steer::{SteerCommand, STEER_DIMS};
-use crate::step::{Step, StepInfo, StepResult};
+use crate::steer::STEER_DIMS;
+use crate::step::{Step, StepResult};
 use crate::task::{TaskKind, HFIELD_RANGE};
-use crate::terrain_follow::FootholdMemory;
 use crate::velocity_estimate::{odometry_step, LegOdometry};
 use crate::EnvError;
 
@@ -34,8 +33,6 @@ struct Episode {
     task: TaskKind,
     /// World (x, y) of the goal with `velocity = "goal"` [m].
     goal: [f64; 2],
-    /// The filtered steering command (with `gait_prior.steer`).
-    steer: SteerCommand,
     /// The previous action; the first `act_dim` entries are used.
     prev_action: [f32; 18 + STEER_DIMS],
     prev_targets: [f64; 18],
@@ -45,8 +42,6 @@ struct Episode {
     phase0: f64,
     /// The pit reflex steering the prior (with `gait_prior.reflex`).
     reflex: Option<Reflex>,
-    /// Remembered footholds and the body lift they ask for (with `gait_prior.terrain_follow`).
-    follow: Option<(FootholdMemory, f64)>,
     /// The leg-odometry velocity estimate (with `obs.velocity_estimate`).
     odometry: Option<LegOdometry>,
     rng: ChaCha8Rng,
@@ -58,7 +53,8 @@ pub struct HexapodEnv {
     cfg: EnvConfig,
     layout: ObsLayout,
     amap: ActionMap,
-    prior: Option<GaitPrior>,
+    /// The gait prior with this episode's clock, steering command and footholds.
+    gait: Option<GaitDriver>,
     sim: Sim,
     terrain_spec: TerrainSpec,
     terrain: Terrain,
@@ -87,13 +83,14 @@ impl HexapodEnv {
         let sim = build(&spec, &hfield_ground(&hf), &PhysicsOptions::default())?;
         let neutral = neutral_pose(&spec).map_err(hexapod_sim::SimError::from)?;
         let substeps = ((1.0 / cfg.control_hz) / sim.timestep()).round().max(1.0) as usize;
-        let prior = GaitPrior::new(&spec, &cfg.gait_prior)?;
+        let dt = substeps as f64 * sim.timestep();
+        let gait = GaitDriver::new(&spec, &cfg.gait_prior, dt)?;
         let act_dim = if cfg.gait_prior.steer.enabled { 18 + STEER_DIMS } else { 18 };
         let rand = Randomizer::new(&cfg.randomize, &sim);
         Ok(Self {
-            layout: ObsLayout::new(&cfg.obs, prior.is_some(), cfg.gait_prior.reflex, act_dim),
+            layout: ObsLayout::new(&cfg.obs, gait.is_some(), cfg.gait_prior.reflex, act_dim),
             amap: ActionMap::new(&spec, neutral, &cfg.action),
-            prior,
+            gait,
             act_dim,
             max_steps: (cfg.episode_seconds() * cfg.control_hz).round() as usize,
             spec,
@@ -182,8 +179,11 @@ impl HexapodEnv {
         let [x, y] = self.cfg.spawn_xy;
         spawn(&mut self.sim, &self.spec, &self.terrain.heightmap, x, y, yaw)?;
         // Settle in the pose the first action is centred on (the gait's start with a prior).
-        let pose = match &self.prior {
-            Some(p) => p.centre(0.0, phase0)?,
+        let pose = match self.gait.as_mut() {
+            Some(g) => {
+                g.reset(phase0);
+                g.start_pose()?
+            }
             None => *self.amap.neutral(),
         };
         for _ in 0..self.cfg.settle_steps {
@@ -202,15 +202,11 @@ impl HexapodEnv {
             yaw0,
             task,
             goal,
-            steer: SteerCommand::default(),
             prev_action: [0.0; 18 + STEER_DIMS],
             prev_targets: pose,
             height,
             phase0,
             reflex,
-            follow: gp
-                .terrain_follow
-                .then(|| (FootholdMemory::for_robot(&self.spec, gp.follow_max_lift), 0.0)),
             odometry: self
                 .cfg
                 .obs
@@ -256,7 +252,7 @@ impl HexapodEnv {
         ep.height = info.pos[2] - info.ground_z;
         ep.prev_action.iter_mut().zip(action).for_each(|(p, a)| *p = a.clamp(-1.0, 1.0));
         let truncated = !terminated && ep.step >= self.max_steps;
-        self.follow_terrain(&info);
+        self.advance_gait();
         self.observe(obs);
         Ok(StepResult { reward, terminated, truncated, info })
     }
@@ -264,8 +260,7 @@ impl HexapodEnv {
     /// Joint targets [rad] the next action is centred on: the neutral pose, or with the gait
     /// prior the gait's targets at the end of the next control period.
     pub fn action_centre(&self) -> Result<[f64; 18], EnvError> {
-        let learned = self.cfg.gait_prior.steer.enabled.then(|| self.episode.as_ref().map(|ep| ep.steer));
-        self.centre_under(learned.flatten())
+        self.centre_under(self.gait.as_ref().and_then(GaitDriver::command))
     }
 
     /// The centre the residuals of an action whose steering entries are `steering` ride on:
@@ -273,25 +268,19 @@ impl HexapodEnv {
     /// filter (it is [`Self::action_centre`] without learned steering). A controller outside
     /// the env (the robot runtime) maps its targets about this centre.
     pub fn action_centre_for(&self, steering: &[f32]) -> Result<[f64; 18], EnvError> {
-        let (cfg, ep) = (&self.cfg.gait_prior.steer, self.episode.as_ref().ok_or(EnvError::NotReset)?);
-        match <[f32; STEER_DIMS]>::try_from(steering) {
-            Ok(entries) if cfg.enabled => {
-                self.centre_under(Some(cfg.filter(&ep.steer, &cfg.command(entries), self.dt())))
-            }
-            _ => self.action_centre(),
-        }
+        self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        self.centre_under(self.gait.as_ref().and_then(|g| g.command_after(steering)))
     }
 
     /// The centre under the learned steering command `learned` (none: the reflex's or none).
-    fn centre_under(&self, learned: Option<SteerCommand>) -> Result<[f64; 18], EnvError> {
-        let (t, phase0) = self.gait_clock().ok_or(EnvError::NotReset)?;
-        let ep = self.episode.as_ref();
-        let reflex = ep.and_then(|ep| ep.reflex.as_ref()).map_or([1.0, 1.0], Reflex::stride_scale);
-        let steer = learned.map_or(reflex, |c| self.cfg.gait_prior.steer.stride_scales(&c));
-        let lift =
-            ep.and_then(|ep| ep.follow.as_ref()).map_or(0.0, |f| f.1) + learned.map_or(0.0, |c| c.lift);
-        match &self.prior {
-            Some(p) => p.centre_lifted(t, phase0, steer, lift),
+    fn centre_under(
+        &self,
+        learned: Option<hexapod_gait::steer::SteerCommand>,
+    ) -> Result<[f64; 18], EnvError> {
+        let ep = self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        let reflex = ep.reflex.as_ref().map_or([1.0, 1.0], Reflex::stride_scale);
+        match &self.gait {
+            Some(g) => Ok(g.centre_under(learned, reflex)?),
             None => Ok(*self.amap.neutral()),
         }
     }
@@ -315,32 +304,35 @@ impl HexapodEnv {
         if let Some((i, v)) = a.iter().enumerate().find(|(_, v)| !v.is_finite()) {
             return Err(EnvError::NonFiniteAction { index: 18 + i, value: *v });
         }
-        let (cfg, dt) = (&self.cfg.gait_prior.steer, self.dt());
-        let ep = self.episode.as_mut().ok_or(EnvError::NotReset)?;
-        if let Ok(entries) = <[f32; STEER_DIMS]>::try_from(a) {
-            ep.steer = cfg.filter(&ep.steer, &cfg.command(entries), dt);
+        self.episode.as_ref().ok_or(EnvError::NotReset)?;
+        if let Some(g) = self.gait.as_mut() {
+            g.steer(a);
         }
         Ok(())
     }
 
-    /// With terrain following: record the feet that stand now and set the next targets' lift
-    /// (`info`: the state the step just reached).
-    fn follow_terrain(&mut self, info: &StepInfo) {
-        let dt = self.dt();
-        let (Some(prior), Some(ep)) = (&self.prior, self.episode.as_mut()) else { return };
-        let Some((memory, lift)) = ep.follow.as_mut() else { return };
+    /// The gait's clock ticks; with terrain following it records the feet that stand now and
+    /// sets the next targets' lift.
+    fn advance_gait(&mut self) {
+        let feet = self.gait.as_ref().filter(|g| g.follows_terrain()).map(|_| self.feet());
+        if let Some(g) = self.gait.as_mut() {
+            g.advance(feet.as_ref());
+        }
+    }
+
+    /// Where the feet's soles and the torso are now, in the world frame, and the torso's heading:
+    /// what a robot's leg odometry would report to terrain following.
+    pub fn feet(&self) -> Feet {
         let (data, r) = (self.sim.data(), self.spec.foot_radius);
         let soles = self.sim.indices().foot_geoms.map(|g| {
             let p = data.geom_xpos()[g];
             [p[0], p[1], p[2] - r]
         });
-        let stance = prior.stance(ep.step as f64 * dt, ep.phase0);
-        let support = prior.stance((ep.step - 1) as f64 * dt, ep.phase0);
-        *lift = memory.update(stance, support, soles, info.pos, info.rpy[2]);
+        Feet { soles, torso: self.sim.torso_pos(), yaw: rpy(self.sim.torso_quat())[2] }
     }
 
     fn observe(&mut self, out: &mut [f32]) {
-        let phase = self.prior.as_ref().zip(self.gait_clock()).map(|(g, (t, phase0))| g.phase(t, phase0));
+        let phase = self.gait.as_ref().map(GaitDriver::phase);
         let dt = self.dt();
         let ep = self.episode.as_mut().expect("observe runs inside an episode");
         let sim = &self.sim;
@@ -359,7 +351,7 @@ impl HexapodEnv {
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
         self.rand.corrupt(&mut p, dt);
         if let Some(odo) = ep.odometry.as_mut() {
-            p.lin_vel_est = odometry_step(odo, &self.spec, &p, self.amap.neutral(), self.prior.is_some(), dt);
+            p.lin_vel_est = odometry_step(odo, &self.spec, &p, self.amap.neutral(), self.gait.is_some(), dt);
         }
         // The reflex reads the orientation as observed (noise included): it is blind too.
         let (mut prior_obs, mut n) = ([0.0; 2 + REFLEX_OBS + PRIVILEGED_DIM], 0);

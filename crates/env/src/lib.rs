@@ -12,22 +12,22 @@ pub mod config;
 pub mod curriculum;
 pub mod detour;
 mod env;
-pub mod gait_prior;
 pub mod mirror;
 pub mod obs;
 pub mod privileged;
 pub mod randomize;
 pub mod reflex;
 pub mod reward;
-pub mod steer;
 pub mod steering;
 mod step;
 pub mod task;
-pub mod terrain_follow;
 pub mod vec_env;
 mod vec_worker;
 pub mod velocity_check;
 pub mod velocity_estimate;
+
+pub use hexapod_gait::prior as gait_prior;
+pub use hexapod_gait::{steer, terrain_follow};
 
 pub use config::EnvConfig;
 pub use env::HexapodEnv;
@@ -94,4 +94,10 @@ pub enum EnvError {
     /// `step` before `reset`.
     #[error("step called before reset")]
     NotReset,
+}
+
+impl From<hexapod_gait::GaitError> for EnvError {
+    fn from(e: hexapod_gait::GaitError) -> Self {
+        EnvError::Gait(e.0)
+    }
 }

@@ -23,7 +23,7 @@ pub enum RuntimeError {
     },
 }
 
-fn metadata(path: &Path, reason: String) -> RuntimeError {
+pub(crate) fn metadata(path: &Path, reason: String) -> RuntimeError {
     RuntimeError::Metadata { path: path.display().to_string(), reason }
 }
 

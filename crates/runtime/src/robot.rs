@@ -4,9 +4,8 @@
 pub const JOINTS: usize = 18;
 
 /// Steering entries a policy with learned steering appends after the joint residuals (turn,
-/// stride, body lift; `hexapod_env::steer::STEER_DIMS`, which this crate cannot name without
-/// depending on MuJoCo; a test in `hexapod-train` checks the two agree).
-pub const STEERING: usize = 3;
+/// stride, body lift).
+pub const STEERING: usize = hexapod_gait::steer::STEER_DIMS;
 
 /// A robot the runtime can drive. The same trait is implemented by the simulator (for tests)
 /// and by the hardware driver, so a simulated episode covers the control loop.

@@ -10,7 +10,7 @@
 use crate::evaluate::trace_row;
 use hexapod_env::{EnvError, HexapodEnv};
 use hexapod_eval::TraceRow;
-use hexapod_runtime::{Robot, JOINTS};
+use hexapod_runtime::{Body, Feet, Robot, JOINTS};
 use hexapod_sim::robot::RobotSpec;
 
 /// A simulator failure seen by the runtime.
@@ -89,5 +89,48 @@ impl Robot for SimRobot<'_> {
             self.done = Some((s.terminated, s.truncated));
         }
         Ok(())
+    }
+}
+
+/// A reset environment as a bare [`Body`]: sensors and servos only, the gait left to a
+/// [`hexapod_runtime::GaitRobot`] over it. `read` hands over the environment's observation
+/// (its `gait_phase` columns included, which the gait overwrites) and the feet the simulator
+/// knows; `send` checks the targets against the environment's own mapping of the same action,
+/// as [`SimRobot::actuate`] does, then steps.
+pub struct SimBody<'a> {
+    robot: SimRobot<'a>,
+    /// The observation each `read` handed over, before the gait wrote its phase.
+    pub read_obs: Vec<Vec<f32>>,
+}
+
+impl<'a> SimBody<'a> {
+    /// Resets `env` with `seed`; returns the body and the episode's gait start phase (0 or ½).
+    pub fn new(env: &'a mut HexapodEnv, seed: u64) -> Result<(Self, f64), EnvError> {
+        let robot = SimRobot::new(env, seed)?;
+        let phase0 = robot.env.gait_clock().map_or(0.0, |c| c.1);
+        Ok((Self { robot, read_obs: Vec::new() }, phase0))
+    }
+
+    /// The steps recorded so far and whether the episode ended (terminated, truncated).
+    pub fn trace(&self) -> (&[TraceRow], Option<(bool, bool)>) {
+        (&self.robot.rows, self.robot.done)
+    }
+}
+
+impl Body for SimBody<'_> {
+    type Error = SimRobotError;
+
+    fn joint_ranges(&self) -> [[f64; 2]; JOINTS] {
+        self.robot.ranges
+    }
+
+    fn read(&mut self, obs: &mut [f32]) -> Result<Option<Feet>, Self::Error> {
+        obs.copy_from_slice(&self.robot.obs);
+        self.read_obs.push(self.robot.obs.clone());
+        Ok(Some(self.robot.env.feet()))
+    }
+
+    fn send(&mut self, targets: &[f64; JOINTS], action: &[f32]) -> Result<(), Self::Error> {
+        self.robot.actuate(targets, action)
     }
 }

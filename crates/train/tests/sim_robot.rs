@@ -4,14 +4,13 @@
 //! robot's allocation-free actor, fed the same observations, stays within 1e-5 of the
 //! engine's actions.
 
-use hexapod_env::steer::STEER_DIMS;
 use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
 use hexapod_eval::{EvalFile, TraceRow};
 use hexapod_rl::ExportedPolicy;
-use hexapod_runtime::{load_policy, Actor, Controller, FlatActor, Robot, ServoMap, JOINTS, STEERING};
+use hexapod_runtime::{load_policy, Actor, Controller, FlatActor, GaitRobot, Robot, ServoMap, JOINTS};
 use hexapod_train::evaluate::{eval_config, eval_episode_seed, evaluate, PolicyController};
-use hexapod_train::sim_robot::SimRobot;
 use hexapod_train::sim_robot::SimRobotError;
+use hexapod_train::sim_robot::{SimBody, SimRobot};
 use std::path::PathBuf;
 
 /// The base seed of the shipped policies' qualifying evaluations.
@@ -106,11 +105,6 @@ fn the_runtime_runs_the_blind_policy_as_the_evaluator_on_walk() {
 }
 
 #[test]
-fn the_runtime_names_as_many_steering_entries_as_the_env() {
-    assert_eq!(STEERING, STEER_DIMS);
-}
-
-#[test]
 fn a_servo_map_of_other_scales_is_caught_by_the_sim() {
     let seed = eval_episode_seed(EVAL_SEED, 0);
     let policy = ExportedPolicy::load(&shipped("walk")).expect("walk policy");
@@ -162,4 +156,80 @@ fn a_centre_the_steering_did_not_move_is_caught_by_the_sim() {
     // The first action's steering entries already move the gait off the sensed centre.
     let e = c.step(&mut robot).expect_err("a stale centre went unnoticed").to_string();
     assert!(e.contains("runtime target"), "{e}");
+}
+
+/// `episodes` evaluation episodes of a shipped policy with the runtime running the gait itself
+/// ([`GaitRobot`] over a bare [`SimBody`]): the body checks every target against the env's own
+/// mapping (so every centre the gait computed is the env's, bit for bit) and each observation
+/// the actor read, gait phase included, equals the env's. `phase_shift` offsets the gait's
+/// start phase from the env's (0: none).
+fn gait_runtime_episodes(
+    name: &str,
+    cfg: &EnvConfig,
+    episodes: usize,
+    phase_shift: f64,
+) -> Result<Vec<(Vec<TraceRow>, bool)>, String> {
+    let path = shipped(name);
+    let policy = ExportedPolicy::load(&path).expect("policy");
+    let mut env = HexapodEnv::new(eval_config(cfg)).expect("env");
+    let ranges = SimRobot::new(&mut env, 0).expect("reset").joint_ranges();
+    let (exact, servo) = load_policy(&path, ranges).expect("runtime");
+    let mut c = Controller::with_actor(exact, servo);
+    let mut out = Vec::new();
+    for k in 0..episodes {
+        c.reset();
+        let (body, phase0) = SimBody::new(&mut env, eval_episode_seed(EVAL_SEED, k)).expect("reset");
+        let mut robot = GaitRobot::new(body, &policy, &path).expect("gait of the policy");
+        robot.reset((phase0 + phase_shift).rem_euclid(1.0));
+        while robot.body().trace().1.is_none() {
+            c.step(&mut robot).map_err(|e| e.to_string())?;
+            let read = robot.body().read_obs.last().expect("read");
+            let same = c.last().0.iter().zip(read).all(|(a, b)| a.to_bits() == b.to_bits());
+            assert!(same, "{name} episode {k}: the observation the actor read differs from the env's");
+        }
+        let (rows, done) = robot.body().trace();
+        out.push((rows.to_vec(), done.is_some_and(|d| d.0)));
+    }
+    Ok(out)
+}
+
+#[test]
+fn the_runtime_running_the_gait_itself_repeats_the_blind_eval_episodes() {
+    let mut policy = ExportedPolicy::load(&shipped("blind")).expect("policy");
+    for (task, episodes) in [(TaskKind::AvoidPit, 2), (TaskKind::Walk, 1)] {
+        let cfg = eval_env(&policy, task);
+        let mut ctrl = PolicyController { policy: &mut policy, name: "policy".into() };
+        let (_, want) = evaluate(&cfg, &mut ctrl, EVAL_SEED, episodes).expect("eval");
+        let got = gait_runtime_episodes("blind", &cfg, episodes, 0.0).expect("runtime episodes");
+        for (k, ((rows, fell), w)) in got.iter().zip(&want).enumerate() {
+            assert!(rows.len() > 100, "{task:?} episode {k}: {} steps", rows.len());
+            assert_eq!(*fell, w.trace.fell, "{task:?} episode {k}");
+            assert!(*rows == w.trace.rows, "{task:?} episode {k}: the runtime's episode differs");
+        }
+    }
+}
+
+#[test]
+fn a_gait_started_at_the_wrong_phase_is_caught_by_the_sim() {
+    let policy = ExportedPolicy::load(&shipped("blind")).expect("policy");
+    let e = gait_runtime_episodes("blind", &eval_env(&policy, TaskKind::Walk), 1, 0.5)
+        .expect_err("a gait half a cycle off went unnoticed");
+    assert!(e.contains("runtime target"), "{e}");
+}
+
+#[test]
+fn a_policy_without_a_gait_prior_is_refused_by_the_gait_robot() {
+    let path = shipped("blind");
+    let mut policy = ExportedPolicy::load(&path).expect("policy");
+    policy.meta.extra["env"]["gait_prior"]["enabled"] = serde_json::Value::Bool(false);
+    policy.meta.extra["env"]["gait_prior"]["steer"]["enabled"] = serde_json::Value::Bool(false);
+    policy.meta.extra["env"]["gait_prior"]["terrain_follow"] = serde_json::Value::Bool(false);
+    let mut env = HexapodEnv::new(eval_config(&eval_env(&policy, TaskKind::Walk))).expect("env");
+    let (body, _) = SimBody::new(&mut env, 1).expect("reset");
+    let e = GaitRobot::new(body, &policy, &path).err().expect("no gait to run").to_string();
+    assert!(e.contains("extra.env.gait_prior.enabled") && e.contains("policy.safetensors"), "{e}");
+    policy.meta.extra["control_hz"] = serde_json::Value::Null;
+    let (body, _) = SimBody::new(&mut env, 1).expect("reset");
+    let e = GaitRobot::new(body, &policy, &path).err().expect("no control rate").to_string();
+    assert!(e.contains("extra.control_hz"), "{e}");
 }

@@ -8,12 +8,12 @@
 //! learned residual (the "policies modulating trajectory generators" idea) starts from a
 //! smooth gait and leaves the policy to correct speed, heading and obstacles. Off by default.
 
-use hexapod_sim::gait::{TripodGait, TripodParams};
-use hexapod_sim::robot::RobotSpec;
 use serde::{Deserialize, Serialize};
 
+use crate::robot::RobotSpec;
 use crate::steer::SteerConfig;
-use crate::EnvError;
+use crate::tripod::{TripodGait, TripodParams};
+use crate::GaitError;
 
 /// Gait-prior options.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -26,9 +26,9 @@ pub struct GaitPriorConfig {
     pub gait: TripodParams,
     /// Start each episode's gait at phase 0 or ½ (which tripod lifts first), drawn from the
     /// episode's seed. With it the start states are mirror-symmetric, as `replay.mirror`
-    /// assumes (see `crate::mirror`). Default false: every episode starts at phase 0.
+    /// assumes (see `hexapod_env::mirror`). Default false: every episode starts at phase 0.
     pub random_start_phase: bool,
-    /// Steer the gait with the blind pit reflex of `crate::reflex` (walk back, turn away, skirt
+    /// Steer the gait with the blind pit reflex of `hexapod_env::reflex` (walk back, turn away, skirt
     /// when the torso tilts), and observe its state (a 6-wide `reflex` slice). Default false.
     pub reflex: bool,
     /// Raise or lower the body so that it rides on the ground estimated from remembered
@@ -64,7 +64,7 @@ pub struct GaitPrior {
 impl GaitPrior {
     /// The prior of `cfg`, or `None` when disabled. Checks the gait's parameters and that
     /// every target of one cycle is reachable, so a bad gait fails at construction.
-    pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, EnvError> {
+    pub fn new(spec: &RobotSpec, cfg: &GaitPriorConfig) -> Result<Option<Self>, GaitError> {
         if !cfg.enabled {
             let keys = [
                 (cfg.reflex, "reflex"),
@@ -73,24 +73,24 @@ impl GaitPrior {
             ];
             for (on, key) in keys {
                 if on {
-                    return Err(EnvError::Gait(format!(
+                    return Err(GaitError(format!(
                         "gait_prior.{key} = true needs gait_prior.enabled = true"
                     )));
                 }
             }
             return Ok(None);
         }
-        cfg.gait.validate().map_err(|e| EnvError::Gait(format!("gait_prior.gait: {e}")))?;
+        cfg.gait.validate().map_err(|e| GaitError(format!("gait_prior.gait: {e}")))?;
         if !(0.0..=0.03).contains(&cfg.follow_max_lift) {
-            return Err(EnvError::Gait(format!(
+            return Err(GaitError(format!(
                 "gait_prior.follow_max_lift = {} outside [0, 0.03] m",
                 cfg.follow_max_lift
             )));
         }
         if cfg.steer.enabled {
-            cfg.steer.validate().map_err(EnvError::Gait)?;
+            cfg.steer.validate().map_err(GaitError)?;
             if cfg.reflex {
-                return Err(EnvError::Gait(
+                return Err(GaitError(
                     "gait_prior.steer.enabled and gait_prior.reflex exclude each other: one steers".into(),
                 ));
             }
@@ -114,13 +114,18 @@ impl GaitPrior {
 
     /// Joint targets of the gait at time `t` [s] since the episode started, its cycle started
     /// at phase `phase0`.
-    pub fn centre(&self, t: f64, phase0: f64) -> Result<[f64; 18], EnvError> {
+    pub fn centre(&self, t: f64, phase0: f64) -> Result<[f64; 18], GaitError> {
         self.centre_steered(t, phase0, [1.0, 1.0])
     }
 
     /// [`Self::centre`] with the left and right strides scaled by `stride_scale` (the reflex's
     /// steering; [`TripodGait::targets_steered`]).
-    pub fn centre_steered(&self, t: f64, phase0: f64, stride_scale: [f64; 2]) -> Result<[f64; 18], EnvError> {
+    pub fn centre_steered(
+        &self,
+        t: f64,
+        phase0: f64,
+        stride_scale: [f64; 2],
+    ) -> Result<[f64; 18], GaitError> {
         self.centre_lifted(t, phase0, stride_scale, 0.0)
     }
 
@@ -131,10 +136,10 @@ impl GaitPrior {
         phase0: f64,
         stride_scale: [f64; 2],
         lift: f64,
-    ) -> Result<[f64; 18], EnvError> {
+    ) -> Result<[f64; 18], GaitError> {
         self.gait
             .targets_lifted(t, phase0, stride_scale, lift)
-            .map_err(|e| EnvError::Gait(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
+            .map_err(|e| GaitError(format!("gait_prior: target at t = {t:.3} s unreachable: {e}")))
     }
 
     /// Which legs stand at `t` (see [`TripodGait::stance`]).

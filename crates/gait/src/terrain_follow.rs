@@ -15,7 +15,7 @@
 
 use std::collections::VecDeque;
 
-use hexapod_sim::robot::RobotSpec;
+use crate::robot::RobotSpec;
 
 /// Footholds kept per side: three gait cycles of the two corner legs of that side.
 const MEMORY: usize = 6;
