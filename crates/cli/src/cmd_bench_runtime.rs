@@ -1,6 +1,8 @@
 //! `hexapod bench runtime`: µs per control step of the runtime (policy forward pass, checks and
 //! servo mapping; a robot that answers at once), for the allocation-free actor the robot runs
-//! and for the learner's engine, one row per policy (by default the walk policy and the blind
+//! and for the learner's engine, and for the allocation-free actor with the policy's gait prior
+//! run by the runtime (`GaitRobot`: inverse kinematics, steering filter, terrain following), one
+//! row per policy (by default the walk policy and the blind
 //! history policy with its steering entries).
 //!
 //! JSON: the first policy's row at the top level (the format of a single-policy run), and every
@@ -9,8 +11,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Result};
-use hexapod_runtime::bench::bench_steps;
-use hexapod_runtime::{load_policy, Controller, FlatActor, JOINTS};
+use hexapod_runtime::bench::{bench_obs, bench_on, bench_steps, FixedBody};
+use hexapod_runtime::{load_policy, Controller, FlatActor, GaitRobot, JOINTS};
 use serde_json::{json, Value};
 
 /// One policy's row.
@@ -22,6 +24,14 @@ fn row(policy: &Path, steps: usize) -> Result<Value> {
     let mut engine = Controller::with_actor(exact, servo);
     let (flat_mean, flat_median) = bench_steps(&mut flat, steps).map_err(|e| anyhow!(e))?;
     let (eng_mean, eng_median) = bench_steps(&mut engine, steps).map_err(|e| anyhow!(e))?;
+    // The gait prior run by the runtime (policies trained with one: every shipped policy).
+    let with_gait = match gait_robot(&file, flat.obs_dim()) {
+        Some(mut robot) => {
+            let (mean, median) = bench_on(&mut flat, &mut robot, steps).map_err(|e| anyhow!(e))?;
+            json!({ "mean": mean, "median_of_100_step_blocks": median })
+        }
+        None => Value::Null,
+    };
     Ok(json!({
         "policy": file,
         "steps": steps,
@@ -30,8 +40,15 @@ fn row(policy: &Path, steps: usize) -> Result<Value> {
         "history": history,
         "flat_actor_us_per_step": { "mean": flat_mean, "median_of_100_step_blocks": flat_median },
         "engine_us_per_step": { "mean": eng_mean, "median_of_100_step_blocks": eng_median },
+        "flat_actor_with_gait_us_per_step": with_gait,
         "control_period_us": 20_000,
     }))
+}
+
+/// A `GaitRobot` over a body that answers at once, when the policy at `file` has a gait prior.
+fn gait_robot(file: &Path, obs_dim: usize) -> Option<GaitRobot<FixedBody>> {
+    let policy = hexapod_rl::ExportedPolicy::load(file).ok()?;
+    GaitRobot::new(FixedBody { obs: bench_obs(obs_dim), reads: 0, sent: 0 }, &policy, file).ok()
 }
 
 /// Runs `steps` control steps with each actor of each policy.

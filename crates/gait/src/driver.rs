@@ -39,8 +39,7 @@ pub struct GaitDriver {
     step: u64,
     phase0: f64,
     command: SteerCommand,
-    /// The empty memory each episode starts from (with terrain following).
-    fresh: Option<FootholdMemory>,
+    /// Remembered footholds and the lift they ask for (with terrain following).
     follow: Option<(FootholdMemory, f64)>,
 }
 
@@ -53,7 +52,7 @@ impl GaitDriver {
             return Err(GaitError(format!("gait driver: control period {dt} s is not positive")));
         }
         let Some(prior) = GaitPrior::new(spec, cfg)? else { return Ok(None) };
-        let fresh = cfg.terrain_follow.then(|| FootholdMemory::for_robot(spec, cfg.follow_max_lift));
+        let follow = cfg.terrain_follow.then(|| (FootholdMemory::for_robot(spec, cfg.follow_max_lift), 0.0));
         let mut d = Self {
             prior,
             steer: cfg.steer.clone(),
@@ -61,8 +60,7 @@ impl GaitDriver {
             step: 0,
             phase0: 0.0,
             command: SteerCommand::default(),
-            fresh,
-            follow: None,
+            follow,
         };
         d.reset(0.0);
         Ok(Some(d))
@@ -74,7 +72,10 @@ impl GaitDriver {
         self.step = 0;
         self.phase0 = phase0;
         self.command = SteerCommand::default();
-        self.follow = self.fresh.clone().map(|m| (m, 0.0));
+        if let Some((memory, lift)) = self.follow.as_mut() {
+            memory.clear();
+            *lift = 0.0;
+        }
     }
 
     /// The prior.

@@ -51,7 +51,17 @@ impl FootholdMemory {
     /// An empty memory for legs on the `left` (else right) whose `remembered` legs' footholds
     /// estimate the ground, with the lift clamped to ± `max_lift` [m].
     pub fn new(left: [bool; 6], remembered: [bool; 6], max_lift: f64) -> Self {
-        Self { sides: Default::default(), current: [None; 6], last: [None; 6], left, remembered, max_lift }
+        // Room for one foothold past the memory (pushed before the oldest is dropped), so that
+        // recording never allocates after construction.
+        let sides = [VecDeque::with_capacity(MEMORY + 1), VecDeque::with_capacity(MEMORY + 1)];
+        Self { sides, current: [None; 6], last: [None; 6], left, remembered, max_lift }
+    }
+
+    /// Forget every foothold (a new episode), keeping the memory's room.
+    pub fn clear(&mut self) {
+        self.sides.iter_mut().for_each(VecDeque::clear);
+        self.current = [None; 6];
+        self.last = [None; 6];
     }
 
     /// Record the feet and return the body lift [m] for the next targets.
@@ -84,9 +94,13 @@ impl FootholdMemory {
                 (false, None) => {}
             }
         }
-        let carrying: Vec<[f64; 3]> =
-            (0..6).filter(|&i| support[i]).filter_map(|i| self.current[i].or(self.last[i])).collect();
-        let (Some(plane), Some(ground)) = (plane_at(&carrying, torso), self.ground_estimate(torso, yaw))
+        let mut carrying = Points::default();
+        (0..6)
+            .filter(|&i| support[i])
+            .filter_map(|i| self.current[i].or(self.last[i]))
+            .for_each(|p| carrying.push(p));
+        let (Some(plane), Some(ground)) =
+            (plane_at(carrying.as_slice(), torso), self.ground_estimate(torso, yaw))
         else {
             return 0.0;
         };
@@ -100,23 +114,40 @@ impl FootholdMemory {
         let (mut sum, mut wsum) = (0.0, 0.0);
         for (side, mem) in self.sides.iter().enumerate() {
             let on_side = (0..6).filter(|&i| self.remembered[i] && usize::from(!self.left[i]) == side);
-            let pts: Vec<[f64; 3]> =
-                mem.iter().copied().chain(on_side.filter_map(|i| self.current[i])).collect();
             // Footholds in the torso's frame: along the heading, and across it.
-            let local: Vec<[f64; 3]> = pts
-                .iter()
-                .map(|p| {
-                    let (dx, dy) = (p[0] - torso[0], p[1] - torso[1]);
-                    [c * dx + s * dy, -s * dx + c * dy, p[2]]
-                })
-                .collect();
-            if let Some((z, lateral)) = interpolate_along(&local) {
+            let mut local = Points::default();
+            for p in mem.iter().copied().chain(on_side.filter_map(|i| self.current[i])) {
+                let (dx, dy) = (p[0] - torso[0], p[1] - torso[1]);
+                local.push([c * dx + s * dy, -s * dx + c * dy, p[2]]);
+            }
+            if let Some((z, lateral)) = interpolate_along(local.as_slice()) {
                 let w = 1.0 / lateral.abs().max(0.05);
                 sum += w * z;
                 wsum += w;
             }
         }
         (wsum > 0.0).then(|| sum / wsum)
+    }
+}
+
+/// Up to a side's memory plus every leg's current foothold, on the stack: a control step of
+/// the robot's loop allocates nothing.
+#[derive(Default)]
+struct Points {
+    pts: [[f64; 3]; MEMORY + 6],
+    n: usize,
+}
+
+impl Points {
+    fn push(&mut self, p: [f64; 3]) {
+        if let Some(slot) = self.pts.get_mut(self.n) {
+            *slot = p;
+            self.n += 1;
+        }
+    }
+
+    fn as_slice(&self) -> &[[f64; 3]] {
+        &self.pts[..self.n]
     }
 }
 

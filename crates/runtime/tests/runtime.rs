@@ -4,8 +4,8 @@
 
 use hexapod_nn::Activation;
 use hexapod_rl::{export_policy, ExportedPolicy};
-use hexapod_runtime::bench::FixedRobot;
-use hexapod_runtime::{Controller, Robot, StepError, JOINTS};
+use hexapod_runtime::bench::{FixedBody, FixedRobot};
+use hexapod_runtime::{Controller, GaitRobot, Robot, StepError, JOINTS};
 use rand::SeedableRng;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -74,6 +74,28 @@ fn a_history_policy_step_with_steering_allocates_nothing() {
     let c = Controller::load(&blind(), [[-3.0, 3.0]; JOINTS]).expect("blind policy");
     assert_eq!((c.obs_dim(), c.act_dim()), (95, 21), "one frame in, 18 residuals + 3 steering out");
     assert_eq!(allocations_of_500_steps(&blind()), 0, "allocations in 500 steps");
+}
+
+#[test]
+fn a_step_with_the_runtime_running_the_gait_allocates_nothing() {
+    let path = blind();
+    let policy = ExportedPolicy::load(&path).expect("blind policy");
+    let mut c = Controller::load(&path, [[-3.0, 3.0]; JOINTS]).expect("blind policy");
+    let body = FixedBody { obs: robot(&c).obs, reads: 0, sent: 0 };
+    let mut r = GaitRobot::new(body, &policy, &path).expect("the policy's gait");
+    assert!(r.gait().follows_terrain(), "the blind policy's gait follows the terrain");
+    c.step(&mut r).expect("first step");
+    let before = ALLOCS.with(Cell::get);
+    for k in 0..500 {
+        if k == 250 {
+            c.reset();
+            r.reset(0.5);
+        }
+        c.step(&mut r).expect("step");
+    }
+    let after = ALLOCS.with(Cell::get);
+    assert_eq!((r.body().sent, r.gait().steps()), (501, 249), "a reset at step 250 restarts the clock");
+    assert_eq!(after - before, 0, "allocations in 500 steps");
 }
 
 #[test]
