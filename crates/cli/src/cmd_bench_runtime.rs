@@ -11,6 +11,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Result};
+use hexapod_rl::ExportedPolicy;
 use hexapod_runtime::bench::{bench_obs, bench_on, bench_steps, FixedBody};
 use hexapod_runtime::{load_policy, Controller, FlatActor, GaitRobot, JOINTS};
 use serde_json::{json, Value};
@@ -21,11 +22,12 @@ fn row(policy: &Path, steps: usize) -> Result<Value> {
     let (exact, servo) = load_policy(&file, [[-3.0, 3.0]; JOINTS])?;
     let (history, act_dim) = (exact.meta.history.is_some(), exact.meta.act_dim);
     let mut flat = Controller::with_actor(FlatActor::new(&exact), servo.clone());
+    let gait = gait_robot(&exact, &file, flat.obs_dim())?;
     let mut engine = Controller::with_actor(exact, servo);
     let (flat_mean, flat_median) = bench_steps(&mut flat, steps).map_err(|e| anyhow!(e))?;
     let (eng_mean, eng_median) = bench_steps(&mut engine, steps).map_err(|e| anyhow!(e))?;
     // The gait prior run by the runtime (policies trained with one: every shipped policy).
-    let with_gait = match gait_robot(&file, flat.obs_dim()) {
+    let with_gait = match gait {
         Some(mut robot) => {
             let (mean, median) = bench_on(&mut flat, &mut robot, steps).map_err(|e| anyhow!(e))?;
             json!({ "mean": mean, "median_of_100_step_blocks": median })
@@ -45,10 +47,15 @@ fn row(policy: &Path, steps: usize) -> Result<Value> {
     }))
 }
 
-/// A `GaitRobot` over a body that answers at once, when the policy at `file` has a gait prior.
-fn gait_robot(file: &Path, obs_dim: usize) -> Option<GaitRobot<FixedBody>> {
-    let policy = hexapod_rl::ExportedPolicy::load(file).ok()?;
-    GaitRobot::new(FixedBody { obs: bench_obs(obs_dim), reads: 0, sent: 0 }, &policy, file).ok()
+/// A `GaitRobot` over a body that answers at once with `obs_dim`-wide frames, when `policy`
+/// (loaded from `file`) was trained with a gait prior; a gait prior its metadata cannot run is
+/// an error.
+fn gait_robot(policy: &ExportedPolicy, file: &Path, obs_dim: usize) -> Result<Option<GaitRobot<FixedBody>>> {
+    if policy.meta.extra["env"]["gait_prior"]["enabled"] != Value::Bool(true) {
+        return Ok(None);
+    }
+    let body = FixedBody { obs: bench_obs(obs_dim), reads: 0, sent: 0 };
+    Ok(Some(GaitRobot::new(body, policy, file)?))
 }
 
 /// Runs `steps` control steps with each actor of each policy.

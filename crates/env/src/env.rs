@@ -268,7 +268,6 @@ impl HexapodEnv {
     /// filter (it is [`Self::action_centre`] without learned steering). A controller outside
     /// the env (the robot runtime) maps its targets about this centre.
     pub fn action_centre_for(&self, steering: &[f32]) -> Result<[f64; 18], EnvError> {
-        self.episode.as_ref().ok_or(EnvError::NotReset)?;
         self.centre_under(self.gait.as_ref().and_then(|g| g.command_after(steering)))
     }
 

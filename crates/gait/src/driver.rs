@@ -103,15 +103,6 @@ impl GaitDriver {
         self.prior.phase(self.time(), self.phase0)
     }
 
-    /// Width of the steering entries a policy of these settings appends to its 18 residuals.
-    pub fn steering_dims(&self) -> usize {
-        if self.steer.enabled {
-            STEER_DIMS
-        } else {
-            0
-        }
-    }
-
     /// The filtered steering command (learned steering only).
     pub fn command(&self) -> Option<SteerCommand> {
         self.steer.enabled.then_some(self.command)
