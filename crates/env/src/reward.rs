@@ -50,6 +50,12 @@ pub struct RewardWeights {
     /// only the missing progress while a steep detour also pays the heading and lateral terms,
     /// so a stop is the safer optimum; this term charges the stop itself.
     pub stall: f64,
+    /// Weight on the approach to a pit's rim [per step]: the deepest a sole stands in a pit's
+    /// approach ring, 0 at its outer edge to 1 at the rim. Default 0. The one-off `termination`
+    /// charges only the first foot over the rim; this term charges every step spent sliding
+    /// towards it, from the first cue the body can feel (the ground falling away), so that
+    /// turning out of the ring pays at once.
+    pub rim: f64,
 }
 
 impl Default for RewardWeights {
@@ -65,6 +71,7 @@ impl Default for RewardWeights {
             lateral_velocity: 0.0,
             termination: 0.0,
             stall: 0.0,
+            rim: 0.0,
         }
     }
 }
@@ -125,6 +132,17 @@ pub fn stall_penalty(v_horizontal: f64, v_target: f64) -> f64 {
     (1.0 - v_horizontal.abs() / v_target).max(0.0)
 }
 
+/// Rim proximity of one point at distance `d` [m] from a pit's centre: 0 at or beyond the outer
+/// edge of the approach ring (`outer_radius` [m]), rising linearly to 1 at the rim (`rim_radius`
+/// [m]) and staying 1 inside it.
+pub fn rim_proximity(d: f64, rim_radius: f64, outer_radius: f64) -> f64 {
+    let width = outer_radius - rim_radius;
+    if width <= 0.0 {
+        return f64::from(u8::from(d < rim_radius));
+    }
+    ((outer_radius - d) / width).clamp(0.0, 1.0)
+}
+
 /// Termination penalty: 1 on the step that ends the episode as terminated, else 0.
 pub fn termination_penalty(terminated: bool) -> f64 {
     f64::from(u8::from(terminated))
@@ -151,6 +169,8 @@ pub struct RewardInputs<'a> {
     pub v_lat: f64,
     /// Torso horizontal speed in any direction [m/s].
     pub v_horizontal: f64,
+    /// The largest [`rim_proximity`] of any sole to any pit (0 without pits).
+    pub rim: f64,
     /// This step's normalised action.
     pub action: &'a [f32],
     /// Previous step's normalised action.
@@ -186,6 +206,8 @@ pub struct RewardTerms {
     pub termination_raw: f64,
     /// max(0, 1 − v_h/v_tar).
     pub stall_raw: f64,
+    /// Largest rim proximity of a sole, 0–1.
+    pub rim_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -206,13 +228,15 @@ pub struct RewardTerms {
     pub termination: f64,
     /// −w·max(0, 1 − v_h/v_tar).
     pub stall: f64,
+    /// −w·rim proximity.
+    pub rim: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 10;
+    pub const N: usize = 11;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -227,6 +251,7 @@ impl RewardTerms {
             ("lateral_velocity", self.lateral_velocity),
             ("termination", self.termination),
             ("stall", self.stall),
+            ("rim", self.rim),
         ]
     }
 }
@@ -245,6 +270,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         lateral_velocity_raw: lateral_velocity_penalty(x.v_lat),
         termination_raw: termination_penalty(x.terminated),
         stall_raw: stall_penalty(x.v_horizontal, x.v_target),
+        rim_raw: x.rim,
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -258,6 +284,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.lateral_velocity = -w.lateral_velocity * t.lateral_velocity_raw;
     t.termination = -w.termination * t.termination_raw;
     t.stall = -w.stall * t.stall_raw;
+    t.rim = -w.rim * t.rim_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
     t.total = paper
         + t.action_rate
@@ -266,7 +293,8 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         + t.height_rate
         + t.lateral_velocity
         + t.termination
-        + t.stall;
+        + t.stall
+        + t.rim;
     t
 }
 
@@ -317,6 +345,17 @@ mod tests {
     }
 
     #[test]
+    fn rim_proximity_across_the_approach_ring() {
+        // Ring from the rim at 0.3 m to its outer edge at 0.55 m.
+        let p = |d| rim_proximity(d, 0.3, 0.55);
+        assert_eq!((p(0.8), p(0.55), p(0.3), p(0.1)), (0.0, 0.0, 1.0, 1.0));
+        assert!((p(0.425) - 0.5).abs() < 1e-12);
+        assert!((p(0.5) - 0.2).abs() < 1e-12);
+        // A cliff (no ring): 1 inside the rim, 0 outside.
+        assert_eq!((rim_proximity(0.29, 0.3, 0.3), rim_proximity(0.31, 0.3, 0.3)), (1.0, 0.0));
+    }
+
+    #[test]
     fn total_is_the_sum_of_weighted_terms_on_random_states() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
@@ -328,6 +367,7 @@ mod tests {
             lateral_velocity: 1.5,
             termination: 50.0,
             stall: 2.0,
+            rim: 4.0,
             ..Default::default()
         };
         for _ in 0..1000 {
@@ -345,6 +385,7 @@ mod tests {
                 h_rate: rng.gen_range(-0.5..0.5),
                 v_lat: rng.gen_range(-1.0..1.0),
                 v_horizontal: rng.gen_range(0.0..1.0),
+                rim: rng.gen_range(0.0..1.0),
                 action: &a,
                 prev_action: &p,
                 torque: &tq,

@@ -17,7 +17,7 @@ use hexapod_env::reward::RewardTerms;
 use hexapod_env::StepInfo;
 
 /// Names of the raw terms, in the order [`row`] writes them.
-const RAW: [&str; 10] = [
+const RAW: [&str; 11] = [
     "speed_raw",
     "heading_raw",
     "obstacle_raw",
@@ -28,6 +28,7 @@ const RAW: [&str; 10] = [
     "lateral_velocity_raw",
     "termination_raw",
     "stall_raw",
+    "rim_raw",
 ];
 
 /// Measurements after the reward terms.
@@ -51,7 +52,7 @@ const MEASURED: [&str; 14] = [
 /// Names of the flag entries (0 or 1 in the row; Python turns them into `bool`).
 pub const FLAGS: [&str; 3] = ["fell", "in_pit", "diverged"];
 
-fn raw_values(t: &RewardTerms) -> [f64; 10] {
+fn raw_values(t: &RewardTerms) -> [f64; 11] {
     [
         t.speed_raw,
         t.heading_raw,
@@ -63,6 +64,7 @@ fn raw_values(t: &RewardTerms) -> [f64; 10] {
         t.lateral_velocity_raw,
         t.termination_raw,
         t.stall_raw,
+        t.rim_raw,
     ]
 }
 

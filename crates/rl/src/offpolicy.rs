@@ -32,6 +32,12 @@ pub struct ReplayConfig {
     /// see [`crate::mirror`]). Needs an env with [`VecEnv::mirror`]; the buffer then fills twice as
     /// fast, while `learning_starts` and `updates_per_step` still count env transitions.
     pub mirror: bool,
+    /// Step the envs on their own thread while the step's gradient steps run (default false).
+    /// The action is still chosen by the policy after every earlier update; the minibatches of
+    /// a step are then sampled before that step's transitions are stored (the newest
+    /// transition waits one step to become eligible), which is what lets the two run at once.
+    /// Results stay deterministic for a seed, but differ from the serial loop's.
+    pub overlap_env_step: bool,
 }
 
 impl Default for ReplayConfig {
@@ -42,6 +48,7 @@ impl Default for ReplayConfig {
             learning_starts: 10_000,
             updates_per_step: 1,
             mirror: false,
+            overlap_env_step: false,
         }
     }
 }
@@ -205,67 +212,141 @@ impl OffPolicyTrainer {
     }
 
     /// Runs `vector_steps` vector steps. Returns `Ok(Break)` if the hook asked to stop.
-    pub fn run<E: VecEnv, A: OffPolicyAgent>(
+    pub fn run<E: VecEnv + Send, A: OffPolicyAgent>(
         &mut self,
         agent: &mut A,
         env: &mut E,
         vector_steps: u64,
         hook: &mut dyn FnMut(TrainEvent<'_, A::Losses>) -> ControlFlow<()>,
     ) -> Result<ControlFlow<()>, E::Error> {
-        let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        let n = env.num_envs();
+        let updates_per_vector_step = self.cfg.updates_per_step * n;
         for _ in 0..vector_steps {
-            if self.env_steps < self.cfg.learning_starts {
-                let rng = agent.rng();
-                self.act.iter_mut().for_each(|v| *v = rng.gen_range(-1.0..1.0));
+            self.choose_actions(agent, n);
+            let stepped = self.env_steps + n as u64;
+            let overlap = self.cfg.overlap_env_step && self.may_update(stepped);
+            let during = if overlap {
+                self.step_during_updates(agent, env, updates_per_vector_step, hook)?
             } else {
-                agent.act_explore(&self.obs, n, &mut self.act);
-            }
-            env.step(&self.act, &mut self.step)?;
-            for i in 0..n {
-                let s = &self.step;
-                let next =
-                    if s.done(i) { &s.final_obs[i * o..(i + 1) * o] } else { &s.obs[i * o..(i + 1) * o] };
-                let (obs_i, act_i) = (&self.obs[i * o..(i + 1) * o], &self.act[i * a..(i + 1) * a]);
-                self.replay.push(obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]);
-                if let Some(m) = self.mirror.as_mut() {
-                    m.push(
-                        &mut self.replay,
-                        (obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]),
-                    );
-                }
-                self.ep_ret[i] += s.reward[i];
-                self.ep_len[i] += 1;
-                self.env_steps += 1;
-                if s.done(i) {
-                    let ev = TrainEvent::EpisodeEnd {
-                        env_steps: self.env_steps,
-                        ret: self.ep_ret[i],
-                        len: self.ep_len[i],
-                    };
-                    (self.ep_ret[i], self.ep_len[i]) = (0.0, 0);
-                    if hook(ev).is_break() {
-                        return Ok(ControlFlow::Break(()));
-                    }
-                }
+                env.step(&self.act, &mut self.step)?;
+                ControlFlow::Continue(())
+            };
+            if self.store_step(env.obs_dim(), env.act_dim(), hook).is_break() {
+                return Ok(ControlFlow::Break(()));
             }
             self.obs.copy_from_slice(&self.step.obs);
-            if self.env_steps >= self.cfg.learning_starts && self.replay.len > 0 {
-                for _ in 0..self.cfg.updates_per_step * n {
-                    self.replay.sample(agent.rng(), &mut self.batch);
-                    let losses = agent.update(&self.batch);
-                    self.updates += 1;
-                    let ev = TrainEvent::Update {
-                        env_steps: self.env_steps,
-                        updates: self.updates,
-                        losses: &losses,
-                    };
-                    if hook(ev).is_break() {
-                        return Ok(ControlFlow::Break(()));
-                    }
+            if during.is_break() {
+                return Ok(ControlFlow::Break(()));
+            }
+            if !self.cfg.overlap_env_step && self.may_update(self.env_steps) {
+                let mut ctx =
+                    UpdateCtx { replay: &self.replay, batch: &mut self.batch, updates: &mut self.updates };
+                if ctx.run(agent, updates_per_vector_step, self.env_steps, hook).is_break() {
+                    return Ok(ControlFlow::Break(()));
                 }
             }
         }
         Ok(ControlFlow::Continue(()))
+    }
+
+    /// Whether gradient steps run once `env_steps` transitions have been taken.
+    fn may_update(&self, env_steps: u64) -> bool {
+        env_steps >= self.cfg.learning_starts && self.replay.len > 0
+    }
+
+    /// Uniform random actions before `learning_starts`, the agent's exploration after.
+    fn choose_actions<A: OffPolicyAgent>(&mut self, agent: &mut A, n: usize) {
+        if self.env_steps < self.cfg.learning_starts {
+            let rng = agent.rng();
+            self.act.iter_mut().for_each(|v| *v = rng.gen_range(-1.0..1.0));
+        } else {
+            agent.act_explore(&self.obs, n, &mut self.act);
+        }
+    }
+
+    /// Steps `env` on a scoped thread while `count` gradient steps run on this one (sampling
+    /// the replay as it was before this step).
+    fn step_during_updates<E: VecEnv + Send, A: OffPolicyAgent>(
+        &mut self,
+        agent: &mut A,
+        env: &mut E,
+        count: usize,
+        hook: &mut dyn FnMut(TrainEvent<'_, A::Losses>) -> ControlFlow<()>,
+    ) -> Result<ControlFlow<()>, E::Error> {
+        let (act, step) = (&self.act, &mut self.step);
+        let stepped = self.env_steps + env.num_envs() as u64;
+        let mut ctx = UpdateCtx { replay: &self.replay, batch: &mut self.batch, updates: &mut self.updates };
+        std::thread::scope(|s| {
+            let stepping = s.spawn(move || env.step(act, step));
+            let flow = ctx.run(agent, count, stepped, hook);
+            match stepping.join() {
+                Ok(result) => result.map(|()| flow),
+                Err(panic) => std::panic::resume_unwind(panic),
+            }
+        })
+    }
+
+    /// Stores the transitions just stepped (and their mirror images) and reports ended episodes.
+    fn store_step<L>(
+        &mut self,
+        o: usize,
+        a: usize,
+        hook: &mut dyn FnMut(TrainEvent<'_, L>) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        for i in 0..self.ep_ret.len() {
+            let s = &self.step;
+            let next = if s.done(i) { &s.final_obs[i * o..(i + 1) * o] } else { &s.obs[i * o..(i + 1) * o] };
+            let (obs_i, act_i) = (&self.obs[i * o..(i + 1) * o], &self.act[i * a..(i + 1) * a]);
+            let t = (obs_i, act_i, s.reward[i], next, s.terminated[i], s.truncated[i]);
+            self.replay.push(t.0, t.1, t.2, t.3, t.4, t.5);
+            if let Some(m) = self.mirror.as_mut() {
+                m.push(&mut self.replay, t);
+            }
+            self.ep_ret[i] += s.reward[i];
+            self.ep_len[i] += 1;
+            self.env_steps += 1;
+            if s.done(i) {
+                let ev = TrainEvent::EpisodeEnd {
+                    env_steps: self.env_steps,
+                    ret: self.ep_ret[i],
+                    len: self.ep_len[i],
+                };
+                (self.ep_ret[i], self.ep_len[i]) = (0.0, 0);
+                if hook(ev).is_break() {
+                    return ControlFlow::Break(());
+                }
+            }
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+/// What the gradient steps of one vector step touch (apart from the envs' buffers).
+struct UpdateCtx<'a> {
+    replay: &'a ReplayBuffer,
+    batch: &'a mut Batch,
+    updates: &'a mut u64,
+}
+
+impl UpdateCtx<'_> {
+    /// `count` gradient steps on uniform minibatches; events report `env_steps` transitions.
+    fn run<A: OffPolicyAgent>(
+        &mut self,
+        agent: &mut A,
+        count: usize,
+        env_steps: u64,
+        hook: &mut dyn FnMut(TrainEvent<'_, A::Losses>) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        for _ in 0..count {
+            self.replay.sample(agent.rng(), self.batch);
+            let losses = agent.update(self.batch);
+            *self.updates += 1;
+            let ev = TrainEvent::Update { env_steps, updates: *self.updates, losses: &losses };
+            if hook(ev).is_break() {
+                return ControlFlow::Break(());
+            }
+        }
+        ControlFlow::Continue(())
     }
 }
 

@@ -2,11 +2,13 @@
 //! config's task (one update per env step with `updates_per_step = 1`), against the same
 //! learner's update rate alone and the env's step rate alone, interleaved repeats.
 //!
-//! Each repeat times, back to back on the same objects: (1) `steps` env steps of training
-//! (acting, stepping, replay push, updates), (2) as many updates alone (batches sampled from
-//! the same replay), (3) `steps` env steps alone (zero actions). The driver runs acting,
-//! stepping and updating one after another, so (1) ≈ 1 / (1/(3) + u/(2)) for `u` updates per
-//! step; `serial_bound` is that rate from the medians.
+//! Each repeat times, back to back on the same objects: (1) `steps` env steps of training with
+//! acting, stepping, replay push and updates one after another, (2) `steps` env steps of
+//! training with the env stepped on its own thread during the updates
+//! (`sac.replay.overlap_env_step`), (3) as many updates alone (batches sampled from the same
+//! replay), (4) `steps` env steps alone (zero actions). The serial loop (1) reaches at most
+//! 1 / (1/(4) + u/(3)) for `u` updates per step (`serial_bound`); the overlapped one (2) at
+//! most the learner's own rate (3)/u.
 
 use std::time::Instant;
 
@@ -37,14 +39,19 @@ pub struct TrainBench {
     pub steps: u64,
     /// Repeats.
     pub repeats: usize,
-    /// Training env steps/s.
+    /// Training env steps/s, the config's loop (`overlap_env_step` as configured: false in the
+    /// shipped configs).
     pub train_env_steps_per_s: Spread,
+    /// Training env steps/s with the env stepped during the updates.
+    pub overlapped_env_steps_per_s: Spread,
     /// The learner's updates/s alone.
     pub learner_updates_per_s: Spread,
     /// Env steps/s alone.
     pub env_steps_per_s: Spread,
     /// Training env steps/s over the learner's updates/s, paired within each repeat.
     pub train_over_learner: Spread,
+    /// The same for the overlapped loop.
+    pub overlapped_over_learner: Spread,
     /// The rate of strictly serial acting + stepping + updating from the medians.
     pub serial_bound_env_steps_per_s: f64,
 }
@@ -61,38 +68,15 @@ pub fn bench_train(cfg: &TrainConfig, steps: u64, repeats: usize) -> Result<Trai
     }
     let mut env = RlEnv::new(&cfg.env, cfg.num_envs, cfg.env_threads)?;
     let mut learner = Learner::new(cfg, &mut env, cfg.seed, None)?;
-    let never = || false;
     let warm = cfg.sac.replay.learning_starts + 2 * env.inner().len() as u64;
-    let _ = learner.run(&mut env, warm, &mut |_, _| {}, &never)?;
-    let (o, a) = (env.obs_dim(), env.act_dim());
-    let mut batch = Batch::new(cfg.sac.replay.batch_size.max(1), o, a);
-    let (mut out, zeros) = (StepBatch::new(env.num_envs(), o), vec![0.0; env.num_envs() * a]);
-    let (mut train, mut upd, mut envr, mut ratio) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let _ = learner.run(&mut env, warm, &mut |_, _| {}, &|| false)?;
+    let mut rounds = Vec::with_capacity(repeats);
     for _ in 0..repeats {
-        let (s0, u0, t0) = (learner.env_steps(), learner.updates(), Instant::now());
-        let _ = learner.run(&mut env, steps, &mut |_, _| {}, &never)?;
-        let t_train = t0.elapsed().as_secs_f64();
-        let (ds, du) = (learner.env_steps() - s0, (learner.updates() - u0).max(1));
-        let Learner::Sac(sac, tr) = &mut learner else { unreachable!("checked above") };
-        let t0 = Instant::now();
-        for _ in 0..du {
-            tr.replay.sample(sac.rng(), &mut batch);
-            sac.update(&batch);
-        }
-        let t_upd = t0.elapsed().as_secs_f64();
-        let t0 = Instant::now();
-        for _ in 0..steps.div_ceil(env.num_envs() as u64) {
-            env.step(&zeros, &mut out)?;
-        }
-        let t_env = t0.elapsed().as_secs_f64();
-        train.push(ds as f64 / t_train);
-        upd.push(du as f64 / t_upd);
-        envr.push(steps.div_ceil(env.num_envs() as u64) as f64 * env.num_envs() as f64 / t_env);
-        ratio.push(train[train.len() - 1] / upd[upd.len() - 1]);
+        rounds.push(one_round(&mut learner, &mut env, steps, cfg.sac.replay.overlap_env_step)?);
     }
+    let col = |f: fn(&Round) -> f64| Spread::of(&rounds.iter().map(f).collect::<Vec<_>>());
     let u = cfg.sac.replay.updates_per_step as f64;
-    let (train, upd, envr) = (Spread::of(&train), Spread::of(&upd), Spread::of(&envr));
-    let serial = 1.0 / (1.0 / envr.median + u / upd.median);
+    let (upd, envr) = (col(|r| r.learner), col(|r| r.env));
     Ok(TrainBench {
         task: format!("{:?}", cfg.env.task).to_lowercase(),
         num_envs: cfg.num_envs,
@@ -101,10 +85,66 @@ pub fn bench_train(cfg: &TrainConfig, steps: u64, repeats: usize) -> Result<Trai
         updates_per_env_step: u,
         steps,
         repeats,
-        train_env_steps_per_s: train,
+        train_env_steps_per_s: col(|r| r.train),
+        overlapped_env_steps_per_s: col(|r| r.overlapped),
+        serial_bound_env_steps_per_s: 1.0 / (1.0 / envr.median + u / upd.median),
+        train_over_learner: col(|r| r.train / r.learner),
+        overlapped_over_learner: col(|r| r.overlapped / r.learner),
         learner_updates_per_s: upd,
         env_steps_per_s: envr,
-        train_over_learner: Spread::of(&ratio),
-        serial_bound_env_steps_per_s: serial,
     })
+}
+
+/// One repeat's rates [1/s]: training with the config's loop and overlapped, updates alone,
+/// env steps alone.
+struct Round {
+    train: f64,
+    overlapped: f64,
+    learner: f64,
+    env: f64,
+}
+
+/// Env steps/s of `steps` training env steps with the env stepped during the updates or not.
+fn time_training(
+    learner: &mut Learner,
+    env: &mut RlEnv,
+    steps: u64,
+    overlap: bool,
+) -> Result<f64, TrainError> {
+    if let Learner::Sac(_, tr) = learner {
+        tr.cfg.overlap_env_step = overlap;
+    }
+    let (s0, t0) = (learner.env_steps(), Instant::now());
+    let _ = learner.run(env, steps, &mut |_, _| {}, &|| false)?;
+    Ok((learner.env_steps() - s0) as f64 / t0.elapsed().as_secs_f64())
+}
+
+fn one_round(
+    learner: &mut Learner,
+    env: &mut RlEnv,
+    steps: u64,
+    configured: bool,
+) -> Result<Round, TrainError> {
+    let u0 = learner.updates();
+    let train = time_training(learner, env, steps, configured)?;
+    let du = (learner.updates() - u0).max(1);
+    let overlapped = time_training(learner, env, steps, true)?;
+    let Learner::Sac(sac, tr) = learner else { unreachable!("bench_train checked the algorithm") };
+    tr.cfg.overlap_env_step = configured;
+    let (o, a, n) = (env.obs_dim(), env.act_dim(), env.num_envs());
+    let mut batch = Batch::new(tr.cfg.batch_size.max(1), o, a);
+    let t0 = Instant::now();
+    for _ in 0..du {
+        tr.replay.sample(sac.rng(), &mut batch);
+        sac.update(&batch);
+    }
+    let learner_rate = du as f64 / t0.elapsed().as_secs_f64();
+    let (mut out, zeros) = (StepBatch::new(n, o), vec![0.0; n * a]);
+    let vector_steps = steps.div_ceil(n as u64);
+    let t0 = Instant::now();
+    for _ in 0..vector_steps {
+        env.step(&zeros, &mut out)?;
+    }
+    let env_rate = (vector_steps * n as u64) as f64 / t0.elapsed().as_secs_f64();
+    Ok(Round { train, overlapped, learner: learner_rate, env: env_rate })
 }

@@ -2,11 +2,12 @@
 //! reward term of eq. 14–18 (and the shaping terms), from the simulator's ground truth.
 
 use hexapod_sim::attitude::{body_to_world, relative_to_heading, rpy};
+use hexapod_terrain::Obstacle;
 
 use super::HexapodEnv;
 use crate::config::VelocityMode;
 use crate::detour::{detour_direction, Disc};
-use crate::reward::{compute, RewardInputs, RewardTerms};
+use crate::reward::{compute, rim_proximity, RewardInputs, RewardTerms};
 use crate::step::StepInfo;
 
 impl HexapodEnv {
@@ -19,6 +20,20 @@ impl HexapodEnv {
     fn discs(&self) -> impl Iterator<Item = Disc> + '_ {
         let obs = &self.terrain.obstacles;
         obs.iter().map(|o| Disc { centre: o.centre_m(), radius: o.footprint_radius_m() })
+    }
+
+    /// The largest rim proximity of any sole to any pit (the `rim` reward term's raw value).
+    fn rim_proximity(&self, feet_xy: &[[f64; 2]; 6]) -> f64 {
+        let pits = self.terrain.obstacles.iter().filter_map(|o| match o {
+            Obstacle::Pit(p) => Some(p),
+            Obstacle::Hill(_) => None,
+        });
+        pits.flat_map(|p| {
+            feet_xy
+                .iter()
+                .map(move |f| rim_proximity(p.distance(f[0], f[1]), p.rim_radius_m, p.outer_radius_m()))
+        })
+        .fold(0.0, f64::max)
     }
 
     /// Torso height above the terrain under it [m].
@@ -36,7 +51,7 @@ impl HexapodEnv {
         (quat, angles): ([f64; 4], [f64; 3]),
         heading_vel: [f64; 2],
         height: f64,
-        terminated: bool,
+        (terminated, rim): (bool, f64),
     ) -> RewardTerms {
         let ep = self.episode.as_ref().expect("reward runs inside an episode");
         let sim = &self.sim;
@@ -69,6 +84,7 @@ impl HexapodEnv {
             h_rate: (height - ep.height) / self.dt(),
             v_lat: lateral,
             v_horizontal: vx.hypot(vy),
+            rim,
             action,
             prev_action: &ep.prev_action[..self.act_dim],
             torque: &sim.data().actuator_force()[..18],
@@ -103,8 +119,14 @@ impl HexapodEnv {
         let in_pit = inside(pos[0], pos[1]) || feet_xy.iter().any(|f| inside(f[0], f[1]));
         let diverged = sim.diverged();
         let terminated = self.ends_episode(fell, in_pit, diverged);
-        let terms =
-            self.reward_terms(action, (quat, angles), [forward, lateral], pos[2] - ground_z, terminated);
+        let rim = self.rim_proximity(&feet_xy);
+        let terms = self.reward_terms(
+            action,
+            (quat, angles),
+            [forward, lateral],
+            pos[2] - ground_z,
+            (terminated, rim),
+        );
         let info = StepInfo {
             terms,
             t: self.gait_clock().expect("measure runs inside an episode").0,
