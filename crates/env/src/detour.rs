@@ -11,6 +11,12 @@
 //! as it pays progress towards the goal, the heading penalty (eq. 16) is taken against it, and
 //! before the body can have felt anything the reward is the `goal` reward: it never asks the
 //! blind actor to react to what it cannot sense.
+//!
+//! With `escape_m > 0` the velocity reference (not the heading's) turns further, from the tangent
+//! at the grown disc's edge to straight away from the centre at `escape_m` inside it: the scripted
+//! pit reflex found that turning on a pit's approach slope slides the body in, and that backing off
+//! the slope before turning does not (`crate::reflex`). Walking out of the ring then pays as
+//! progress, and going round pays once out.
 
 use hexapod_sim::attitude::wrap_angle;
 use serde::{Deserialize, Serialize};
@@ -26,12 +32,24 @@ pub struct DetourConfig {
     /// Clearance added to the footprint for the way round [m]. Default 0.2, the half width
     /// of the robot with its feet out.
     pub clearance_m: f64,
+    /// Depth inside the grown disc over which the velocity reference turns from the tangent to
+    /// straight away from the centre [m]. Default 0: along the edge at any depth.
+    pub escape_m: f64,
 }
 
 impl Default for DetourConfig {
     fn default() -> Self {
-        Self { notice_m: 0.3, clearance_m: 0.2 }
+        Self { notice_m: 0.3, clearance_m: 0.2, escape_m: 0.0 }
     }
+}
+
+/// The references of eq. 15 and 16 in `detour` mode: unit world (x, y) directions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetourReference {
+    /// Direction the speed reward (eq. 15) takes the velocity along.
+    pub velocity: [f64; 2],
+    /// Direction the heading penalty (eq. 16) is taken against.
+    pub heading: [f64; 2],
 }
 
 /// An obstacle's footprint: centre (x, y) [m] and radius [m].
@@ -43,13 +61,24 @@ pub struct Disc {
     pub radius: f64,
 }
 
-/// Unit reference direction (world x, y) from `pos` towards `goal` around the felt obstacles.
+/// Unit reference direction (world x, y) from `pos` towards `goal` around the felt obstacles
+/// (the heading reference of [`detour_reference`]).
 pub fn detour_direction(
     pos: [f64; 2],
     goal: [f64; 2],
     discs: impl IntoIterator<Item = Disc>,
     cfg: &DetourConfig,
 ) -> [f64; 2] {
+    detour_reference(pos, goal, discs, cfg).heading
+}
+
+/// Both references from `pos` towards `goal` around the felt obstacles.
+pub fn detour_reference(
+    pos: [f64; 2],
+    goal: [f64; 2],
+    discs: impl IntoIterator<Item = Disc>,
+    cfg: &DetourConfig,
+) -> DetourReference {
     let (gx, gy) = (goal[0] - pos[0], goal[1] - pos[1]);
     let goal_dist = gx.hypot(gy).max(1e-9);
     let goal_bearing = gy.atan2(gx);
@@ -66,19 +95,24 @@ pub fn detour_direction(
             (felt && blocks).then_some((d, dy.atan2(dx), grown))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0));
-    let Some((d, alpha, grown)) = blocking else { return [gx / goal_dist, gy / goal_dist] };
+    let Some((d, alpha, grown)) = blocking else {
+        let to_goal = [gx / goal_dist, gy / goal_dist];
+        return DetourReference { velocity: to_goal, heading: to_goal };
+    };
     let half = if d > grown { (grown / d).asin() } else { std::f64::consts::FRAC_PI_2 };
     let off = |a: f64| wrap_angle(a - goal_bearing).abs();
     let (left, right) = (alpha + half, alpha - half);
-    let dir = if off(left) <= off(right) { left } else { right };
-    [dir.cos(), dir.sin()]
+    let (dir, side) = if off(left) <= off(right) { (left, 1.0) } else { (right, -1.0) };
+    let depth = if cfg.escape_m > 0.0 { ((grown - d) / cfg.escape_m).clamp(0.0, 1.0) } else { 0.0 };
+    let away = dir + side * depth * std::f64::consts::FRAC_PI_2;
+    DetourReference { velocity: [away.cos(), away.sin()], heading: [dir.cos(), dir.sin()] }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    const CFG: DetourConfig = DetourConfig { notice_m: 0.3, clearance_m: 0.2 };
+    const CFG: DetourConfig = DetourConfig { notice_m: 0.3, clearance_m: 0.2, escape_m: 0.0 };
     const GOAL: [f64; 2] = [6.0, 0.0];
 
     fn angle(v: [f64; 2]) -> f64 {
@@ -124,5 +158,27 @@ mod tests {
         let both = detour_direction([0.0, 0.0], GOAL, [next, near], &CFG);
         assert_eq!(both, detour_direction([0.0, 0.0], GOAL, [near], &CFG));
         assert!((both[0].hypot(both[1]) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn deep_in_the_grown_disc_the_velocity_reference_points_away_from_the_centre() {
+        let cfg = DetourConfig { escape_m: 0.2, ..CFG };
+        // Centre 0.6 m ahead, 0.1 m left; footprint 0.6 m, grown 0.8 m: 0.19 m inside it.
+        let o = Disc { centre: [0.6, 0.1], radius: 0.6 };
+        let alpha = 0.1f64.atan2(0.6);
+        let d = 0.6f64.hypot(0.1);
+        let r = detour_reference([0.0, 0.0], GOAL, [o], &cfg);
+        // Heading: the tangent on the right, as without escape.
+        assert_eq!(r.heading, detour_direction([0.0, 0.0], GOAL, [o], &CFG));
+        let want = alpha - std::f64::consts::FRAC_PI_2 - (0.8 - d) / 0.2 * std::f64::consts::FRAC_PI_2;
+        assert!((angle(r.velocity) - want).abs() < 1e-12, "{} vs {want}", angle(r.velocity));
+        // 0.2 m or more inside: straight away from the centre.
+        let deep = Disc { centre: [0.55, 0.0], radius: 0.6 };
+        let v = detour_reference([0.0, 0.0], GOAL, [deep], &cfg).velocity;
+        assert!((v[0] + 1.0).abs() < 1e-12 && v[1].abs() < 1e-12, "{v:?}");
+        // Outside the grown disc the two references agree.
+        let far = Disc { centre: [0.85, 0.0], radius: 0.6 };
+        let r = detour_reference([0.0, 0.0], GOAL, [far], &cfg);
+        assert_eq!(r.velocity, r.heading);
     }
 }

@@ -6,7 +6,7 @@ use hexapod_terrain::Obstacle;
 
 use super::HexapodEnv;
 use crate::config::VelocityMode;
-use crate::detour::{detour_direction, Disc};
+use crate::detour::{detour_reference, Disc};
 use crate::reward::{compute, rim_proximity, RewardInputs, RewardTerms};
 use crate::step::StepInfo;
 
@@ -68,8 +68,9 @@ impl HexapodEnv {
                 (vx * b.cos() + vy * b.sin(), b, lateral)
             }
             VelocityMode::Detour => {
-                let d = detour_direction([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
-                (vx * d[0] + vy * d[1], d[1].atan2(d[0]), vy * d[0] - vx * d[1])
+                let r = detour_reference([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
+                let (d, h) = (r.velocity, r.heading);
+                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), vy * d[0] - vx * d[1])
             }
         };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
