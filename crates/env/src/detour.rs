@@ -50,6 +50,8 @@ pub struct DetourReference {
     pub velocity: [f64; 2],
     /// Direction the heading penalty (eq. 16) is taken against.
     pub heading: [f64; 2],
+    /// A felt blocking obstacle turned both from the goal's bearing.
+    pub deflected: bool,
 }
 
 /// An obstacle's footprint: centre (x, y) [m] and radius [m].
@@ -97,7 +99,7 @@ pub fn detour_reference(
         .min_by(|a, b| a.0.total_cmp(&b.0));
     let Some((d, alpha, grown)) = blocking else {
         let to_goal = [gx / goal_dist, gy / goal_dist];
-        return DetourReference { velocity: to_goal, heading: to_goal };
+        return DetourReference { velocity: to_goal, heading: to_goal, deflected: false };
     };
     let half = if d > grown { (grown / d).asin() } else { std::f64::consts::FRAC_PI_2 };
     let off = |a: f64| wrap_angle(a - goal_bearing).abs();
@@ -105,7 +107,7 @@ pub fn detour_reference(
     let (dir, side) = if off(left) <= off(right) { (left, 1.0) } else { (right, -1.0) };
     let depth = if cfg.escape_m > 0.0 { ((grown - d) / cfg.escape_m).clamp(0.0, 1.0) } else { 0.0 };
     let away = dir + side * depth * std::f64::consts::FRAC_PI_2;
-    DetourReference { velocity: [away.cos(), away.sin()], heading: [dir.cos(), dir.sin()] }
+    DetourReference { velocity: [away.cos(), away.sin()], heading: [dir.cos(), dir.sin()], deflected: true }
 }
 
 #[cfg(test)]
@@ -131,6 +133,9 @@ mod tests {
         // Felt, but already behind.
         let behind = Disc { centre: [-0.5, 0.1], radius: 0.6 };
         assert_eq!(detour_direction([0.0, 0.0], GOAL, [behind], &CFG), [1.0, 0.0]);
+        for o in [far, beside, behind] {
+            assert!(!detour_reference([0.0, 0.0], GOAL, [o], &CFG).deflected);
+        }
     }
 
     #[test]
@@ -141,6 +146,7 @@ mod tests {
         let a = angle(detour_direction([0.0, 0.0], GOAL, [o], &CFG));
         let alpha = 0.1f64.atan2(0.75);
         assert!((a - (alpha - std::f64::consts::FRAC_PI_2)).abs() < 1e-12, "{a}");
+        assert!(detour_reference([0.0, 0.0], GOAL, [o], &CFG).deflected);
         // From 0.78 m (felt: < 0.85) a 0.55-m footprint's grown disc (0.75 m) is seen under
         // ±asin(0.75/0.78).
         let o = Disc { centre: [0.78, -0.0], radius: 0.55 };

@@ -9,7 +9,8 @@
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
 //! Extra shaping terms (action rate, mechanical power, vertical velocity, the rate of the torso's
-//! height above the ground, lateral velocity, standing still, a one-off termination penalty) exist for
+//! height above the ground, lateral velocity, standing still, a pit's rim, a veer before anything is
+//! felt, a one-off termination penalty) exist for
 //! experiments; their weights default to zero, so the default reward is the paper's.
 
 use serde::{Deserialize, Serialize};
@@ -56,6 +57,13 @@ pub struct RewardWeights {
     /// towards it, from the first cue the body can feel (the ground falling away), so that
     /// turning out of the ring pays at once.
     pub rim: f64,
+    /// Weight on the squared torso velocity across the goal's bearing while no felt obstacle
+    /// deflects the reference [s²/m²] (`velocity = "detour"` only; 0 in the other modes).
+    /// Default 0. A blind actor cannot tell bare ground from the approach to an obstacle, so a
+    /// veer before anything is felt clears some obstacles at little cost under the small
+    /// `lateral_velocity` weight a detour needs; this term charges that veer and leaves the
+    /// detour itself free.
+    pub drift: f64,
 }
 
 impl Default for RewardWeights {
@@ -72,6 +80,7 @@ impl Default for RewardWeights {
             termination: 0.0,
             stall: 0.0,
             rim: 0.0,
+            drift: 0.0,
         }
     }
 }
@@ -143,6 +152,12 @@ pub fn rim_proximity(d: f64, rim_radius: f64, outer_radius: f64) -> f64 {
     ((outer_radius - d) / width).clamp(0.0, 1.0)
 }
 
+/// Drift penalty v_d² [m²/s²], v_d the velocity across the goal's bearing while nothing felt
+/// deflects the detour reference (0 once something does).
+pub fn drift_penalty(v_drift: f64) -> f64 {
+    v_drift * v_drift
+}
+
 /// Termination penalty: 1 on the step that ends the episode as terminated, else 0.
 pub fn termination_penalty(terminated: bool) -> f64 {
     f64::from(u8::from(terminated))
@@ -171,6 +186,9 @@ pub struct RewardInputs<'a> {
     pub v_horizontal: f64,
     /// The largest [`rim_proximity`] of any sole to any pit (0 without pits).
     pub rim: f64,
+    /// Torso velocity across the goal's bearing while no felt obstacle deflects the detour
+    /// reference, else 0 [m/s] (0 outside `velocity = "detour"`).
+    pub v_drift: f64,
     /// This step's normalised action.
     pub action: &'a [f32],
     /// Previous step's normalised action.
@@ -208,6 +226,8 @@ pub struct RewardTerms {
     pub stall_raw: f64,
     /// Largest rim proximity of a sole, 0–1.
     pub rim_raw: f64,
+    /// v_d² [m²/s²].
+    pub drift_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -230,13 +250,15 @@ pub struct RewardTerms {
     pub stall: f64,
     /// −w·rim proximity.
     pub rim: f64,
+    /// −w·v_d².
+    pub drift: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 11;
+    pub const N: usize = 12;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -252,6 +274,7 @@ impl RewardTerms {
             ("termination", self.termination),
             ("stall", self.stall),
             ("rim", self.rim),
+            ("drift", self.drift),
         ]
     }
 }
@@ -271,6 +294,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         termination_raw: termination_penalty(x.terminated),
         stall_raw: stall_penalty(x.v_horizontal, x.v_target),
         rim_raw: x.rim,
+        drift_raw: drift_penalty(x.v_drift),
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -285,6 +309,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.termination = -w.termination * t.termination_raw;
     t.stall = -w.stall * t.stall_raw;
     t.rim = -w.rim * t.rim_raw;
+    t.drift = -w.drift * t.drift_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
     t.total = paper
         + t.action_rate
@@ -294,117 +319,10 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         + t.lateral_velocity
         + t.termination
         + t.stall
-        + t.rim;
+        + t.rim
+        + t.drift;
     t
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn speed_reward_at_target_and_rest() {
-        let vt = 0.4;
-        assert!((speed_reward(vt, vt) - (1.0 - 1.0 / (vt + 1.0))).abs() < 1e-12);
-        assert!(speed_reward(0.0, vt).abs() < 1e-12);
-        assert!(speed_reward(0.9, vt) < 0.0);
-    }
-
-    #[test]
-    fn heading_penalty_hand_values() {
-        assert_eq!(heading_penalty(1.0), 0.0);
-        assert_eq!(heading_penalty(-1.0), 0.0);
-        // 90° yaw: q_w = cos(45°) → √2·π/4.
-        let qw = std::f64::consts::FRAC_PI_4.cos();
-        assert!((heading_penalty(qw) - std::f64::consts::SQRT_2 * std::f64::consts::FRAC_PI_4).abs() < 1e-12);
-    }
-
-    #[test]
-    fn obstacle_penalty_hand_value() {
-        assert!((obstacle_penalty(0.1, 0.2) - (0.8f64.powi(2) + 0.3f64.powi(2))).abs() < 1e-12);
-    }
-
-    #[test]
-    fn walk_and_avoid_totals() {
-        assert!((walk_reward(10.0, 0.2, 0.7, 0.5) - 1.65).abs() < 1e-12);
-        assert!((avoid_reward(1.65, 0.4) - 1.25).abs() < 1e-12);
-    }
-
-    #[test]
-    fn shaping_terms_hand_values() {
-        assert!((action_rate_penalty(&[1.0, 0.5], &[0.0, 0.0]) - 1.25).abs() < 1e-12);
-        assert!((power_penalty(&[2.0, -1.0], &[1.0, 3.0]) - 5.0).abs() < 1e-12);
-        assert_eq!(vertical_velocity_penalty(-0.3), 0.09);
-        assert!((height_rate_penalty(-0.02) - 4e-4).abs() < 1e-15);
-        assert_eq!(lateral_velocity_penalty(0.5), 0.25);
-        assert_eq!((termination_penalty(true), termination_penalty(false)), (1.0, 0.0));
-        assert_eq!(
-            (stall_penalty(0.0, 0.4), stall_penalty(0.1, 0.4), stall_penalty(0.5, 0.4)),
-            (1.0, 0.75, 0.0)
-        );
-    }
-
-    #[test]
-    fn rim_proximity_across_the_approach_ring() {
-        // Ring from the rim at 0.3 m to its outer edge at 0.55 m.
-        let p = |d| rim_proximity(d, 0.3, 0.55);
-        assert_eq!((p(0.8), p(0.55), p(0.3), p(0.1)), (0.0, 0.0, 1.0, 1.0));
-        assert!((p(0.425) - 0.5).abs() < 1e-12);
-        assert!((p(0.5) - 0.2).abs() < 1e-12);
-        // A cliff (no ring): 1 inside the rim, 0 outside.
-        assert_eq!((rim_proximity(0.29, 0.3, 0.3), rim_proximity(0.31, 0.3, 0.3)), (1.0, 0.0));
-    }
-
-    #[test]
-    fn total_is_the_sum_of_weighted_terms_on_random_states() {
-        use rand::{Rng, SeedableRng};
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        let w = RewardWeights {
-            action_rate: 0.3,
-            power: 0.01,
-            vertical_velocity: 2.0,
-            height_rate: 3.0,
-            lateral_velocity: 1.5,
-            termination: 50.0,
-            stall: 2.0,
-            rim: 4.0,
-            ..Default::default()
-        };
-        for _ in 0..1000 {
-            let a: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
-            let p: Vec<f32> = (0..18).map(|_| rng.gen_range(-1.0..1.0)).collect();
-            let tq: Vec<f64> = (0..18).map(|_| rng.gen_range(-3.0..3.0)).collect();
-            let qv: Vec<f64> = (0..18).map(|_| rng.gen_range(-5.0..5.0)).collect();
-            let x = RewardInputs {
-                v: rng.gen_range(-1.0..1.0),
-                v_target: 0.4,
-                q_w: rng.gen_range(-1.0..1.0),
-                roll: rng.gen_range(-1.0..1.0),
-                pitch: rng.gen_range(-1.0..1.0),
-                vz: rng.gen_range(-1.0..1.0),
-                h_rate: rng.gen_range(-0.5..0.5),
-                v_lat: rng.gen_range(-1.0..1.0),
-                v_horizontal: rng.gen_range(0.0..1.0),
-                rim: rng.gen_range(0.0..1.0),
-                action: &a,
-                prev_action: &p,
-                torque: &tq,
-                qvel: &qv,
-                terminated: rng.gen_bool(0.1),
-            };
-            let t = compute(&w, rng.gen_range(0.0..2.0), &x);
-            let sum: f64 = t.named().iter().map(|(_, v)| v).sum();
-            assert!((t.total - sum).abs() < 1e-9, "{t:?}");
-        }
-    }
-
-    #[test]
-    fn default_weights_are_the_papers_reward() {
-        let w = RewardWeights::default();
-        let x =
-            RewardInputs { v: 0.3, v_target: 0.4, q_w: 0.99, roll: 0.1, pitch: -0.05, ..Default::default() };
-        let t = compute(&w, 1.0, &x);
-        let r_t = walk_reward(10.0, speed_reward(0.3, 0.4), 0.7, heading_penalty(0.99));
-        assert!((t.total - avoid_reward(r_t, obstacle_penalty(0.1, -0.05))).abs() < 1e-12);
-    }
-}
+mod tests;
