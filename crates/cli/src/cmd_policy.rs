@@ -1,9 +1,10 @@
-//! `hexapod policy seal|check`: the checksum a policy file carries.
+//! `hexapod policy seal|check|average`: the checksum a policy file carries, and weight averaging.
 
 use std::path::PathBuf;
 
 use anyhow::{bail, Result};
 use clap::Subcommand;
+use hexapod_rl::average::average_policy_files;
 use hexapod_rl::checkpoint::{read_file, TensorReader};
 use hexapod_rl::checksum::CHECKSUM_KEY;
 use hexapod_rl::seal::seal_file;
@@ -26,6 +27,16 @@ pub enum PolicyCmd {
         /// Policy (or checkpoint) files.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+    },
+    /// Write the element-wise mean of the weights of two or more policy files of one run (for
+    /// example its last three checkpoints) as a policy file; prints JSON (output and checksum).
+    Average {
+        /// Policy files, in order (the sum runs in this order).
+        #[arg(required = true, num_args = 2..)]
+        files: Vec<PathBuf>,
+        /// Output policy file.
+        #[arg(long)]
+        out: PathBuf,
     },
 }
 
@@ -54,6 +65,11 @@ pub fn run(cmd: PolicyCmd) -> Result<()> {
             for f in &files {
                 out.push(check(f)?);
             }
+        }
+        PolicyCmd::Average { files, out: to } => {
+            let inputs: Vec<&std::path::Path> = files.iter().map(PathBuf::as_path).collect();
+            let digest = average_policy_files(&inputs, &to)?;
+            out.push(json!({ "file": to, "ok": true, "digest": digest, "averaged": files }));
         }
     }
     println!("{}", serde_json::to_string_pretty(&out)?);

@@ -196,7 +196,7 @@ enum Command {
         #[arg(long, default_value_t = 2_000_000_000)]
         seed: u64,
     },
-    /// Policy files: add or check the checksum of their tensors.
+    /// Policy files: add or check the checksum of their tensors, or average their weights.
     Policy {
         #[command(subcommand)]
         action: cmd_policy::PolicyCmd,

@@ -296,6 +296,12 @@ impl<'a> TensorReader<'a> {
         w
     }
 
+    /// Dtype and shape of tensor `name`.
+    pub fn dtype_shape(&self, name: &str) -> Result<(Dtype, Vec<usize>), CheckpointError> {
+        let v = self.st.tensor(name).map_err(|_| CheckpointError::Missing(name.to_string()))?;
+        Ok((v.dtype(), v.shape().to_vec()))
+    }
+
     /// String metadata.
     pub fn metadata(&self) -> &HashMap<String, String> {
         &self.metadata

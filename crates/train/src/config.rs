@@ -69,6 +69,13 @@ pub struct TrainConfig {
     pub checkpoint_every: u64,
     /// Keep the replay buffer in checkpoints (exact resume; large files). Default true.
     pub checkpoint_replay: bool,
+    /// Keep every checkpoint's policy as `checkpoints/policy_<env steps>.safetensors` in the run
+    /// folder (`crate::kept`). Default false.
+    pub keep_checkpoint_policies: bool,
+    /// At each checkpoint, average the weights of the latest this many kept policies into
+    /// `policy_avg.safetensors` and `checkpoints/policy_avg_<env steps>.safetensors`, once that
+    /// many exist [checkpoints]. 0 or 1: off. Needs `keep_checkpoint_policies`. Default 0.
+    pub policy_average: usize,
     /// Evaluate the deterministic policy every this many env steps (0 = never). Default 20 000.
     pub eval_every: u64,
     /// Episodes per evaluation. Default 5.
@@ -102,6 +109,8 @@ impl Default for TrainConfig {
             blind: crate::blind::BlindActorConfig::default(),
             checkpoint_every: 20_000,
             checkpoint_replay: true,
+            keep_checkpoint_policies: false,
+            policy_average: 0,
             eval_every: 20_000,
             eval_episodes: 5,
             eval_seed: 1_000_000_000,
@@ -145,6 +154,9 @@ impl TrainConfig {
         }
         if self.actor == ActorChoice::Blind && self.algo != Algo::Sac {
             return Err("`actor = \"blind\"` needs `algo = \"sac\"`".into());
+        }
+        if self.policy_average >= 2 && !self.keep_checkpoint_policies {
+            return Err("`policy_average` averages the kept checkpoint policies: set `keep_checkpoint_policies = true`".into());
         }
         if self.eval_every > 0 && self.eval_episodes == 0 {
             return Err("`eval_episodes` must be positive when `eval_every` > 0".into());

@@ -22,6 +22,8 @@ use crate::TrainError;
 
 /// Files of a run folder.
 pub struct RunFiles {
+    /// The run folder.
+    pub dir: PathBuf,
     /// Resolved config.
     pub config: PathBuf,
     /// Full checkpoint (safetensors).
@@ -34,18 +36,22 @@ pub struct RunFiles {
     pub policy_best: PathBuf,
     /// Eval JSON that qualified the best policy.
     pub eval_best: PathBuf,
+    /// Mean of the latest kept checkpoint policies (with `policy_average`).
+    pub policy_avg: PathBuf,
 }
 
 impl RunFiles {
     /// The files of run folder `dir`.
     pub fn new(dir: &Path) -> Self {
         Self {
+            dir: dir.to_path_buf(),
             config: dir.join("config.toml"),
             checkpoint: dir.join("checkpoint.safetensors"),
             state: dir.join("checkpoint.json"),
             policy_last: dir.join("policy_last.safetensors"),
             policy_best: dir.join("policy_best.safetensors"),
             eval_best: dir.join("eval_best.json"),
+            policy_avg: dir.join("policy_avg.safetensors"),
         }
     }
 }
@@ -204,7 +210,14 @@ fn checkpoint(
     learner.save(&files.checkpoint, cfg.checkpoint_replay, meta)?;
     write_json(&files.state, state)?;
     learner.export(&files.policy_last, extra.clone())?;
-    log.event(json!({"event": "checkpoint", "env_steps": state.env_steps, "wall_s": state.wall_s}))
+    let mut averaged = Vec::new();
+    if cfg.keep_checkpoint_policies {
+        let (steps, n) = (state.env_steps, cfg.policy_average);
+        averaged = crate::kept::keep(&files.dir, &files.policy_last, steps, n, &files.policy_avg)?;
+    }
+    log.event(json!({
+        "event": "checkpoint", "env_steps": state.env_steps, "wall_s": state.wall_s, "averaged": averaged,
+    }))
 }
 
 fn run_eval(

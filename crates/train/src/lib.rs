@@ -9,6 +9,7 @@ pub mod blind;
 pub mod config;
 pub mod driver;
 pub mod evaluate;
+pub mod kept;
 pub mod learner;
 pub mod runlog;
 pub mod sim_robot;
