@@ -226,7 +226,7 @@ impl OffPolicyTrainer {
             let stepped = self.env_steps + n as u64;
             let overlap = self.cfg.overlap_env_step && self.may_update(stepped);
             let during = if overlap {
-                self.step_during_updates(agent, env, updates_per_vector_step, hook)?
+                self.step_during_updates(agent, env, (updates_per_vector_step, stepped), hook)?
             } else {
                 env.step(&self.act, &mut self.step)?;
                 ControlFlow::Continue(())
@@ -265,16 +265,15 @@ impl OffPolicyTrainer {
     }
 
     /// Steps `env` on a scoped thread while `count` gradient steps run on this one (sampling
-    /// the replay as it was before this step).
+    /// the replay as it was before this step); `stepped` is the env-step count after this step.
     fn step_during_updates<E: VecEnv + Send, A: OffPolicyAgent>(
         &mut self,
         agent: &mut A,
         env: &mut E,
-        count: usize,
+        (count, stepped): (usize, u64),
         hook: &mut dyn FnMut(TrainEvent<'_, A::Losses>) -> ControlFlow<()>,
     ) -> Result<ControlFlow<()>, E::Error> {
         let (act, step) = (&self.act, &mut self.step);
-        let stepped = self.env_steps + env.num_envs() as u64;
         let mut ctx = UpdateCtx { replay: &self.replay, batch: &mut self.batch, updates: &mut self.updates };
         std::thread::scope(|s| {
             let stepping = s.spawn(move || env.step(act, step));
