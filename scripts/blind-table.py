@@ -4,7 +4,8 @@
     python3 scripts/blind-table.py LABEL=DIR [LABEL=DIR ...]
 
 Each DIR holds `<task>.json` for some of walk, avoid-pit, avoid-slope, mixed (as scripts/eval-tasks.sh
-writes them). Columns: episodes; walk straight (0.4 ± 0.05 m/s, lateral ≤ 0.25 m, no fall); falls; pit
+writes them). Columns: episodes; walk straight (0.4 ± 0.05 m/s, lateral ≤ 0.25 m, no fall); early veer (walks that leave the start line by the eval's evasion
+threshold within their first 0.5 m: a blind prior, since bare ground gives no cue); falls; pit
 entries and hill climbs (episodes with any); obstacles passed (every obstacle on `mixed`); clean (passed,
 no fall, no entry, no climb); forward speed (mean ± std over episodes); evasion onset before the
 obstacle's near edge (mean ± std over the episodes that evade; per obstacle on `mixed`); roll, pitch and
@@ -15,6 +16,7 @@ import statistics
 import sys
 
 TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
+EARLY_VEER_M = 0.5
 
 
 def ms(xs, digits):
@@ -49,6 +51,7 @@ def row(label, task, d):
     n = len(e)
     straight = sum(1 for x in e if abs(x["mean_speed_mps"] - 0.4) <= 0.05
                    and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"])
+    veer = sum(1 for x in e if x["evasion_onset_m"] is not None and x["evasion_onset_m"] < EARLY_VEER_M)
     falls = sum(1 for x in e if x["falls"])
     entries = sum(1 for x in e if int(x["pit_entries"]) > 0)
     climbs = sum(1 for x in e if x["hill_climbed"])
@@ -56,7 +59,8 @@ def row(label, task, d):
     clean = sum(1 for x in e if x["passed_obstacle"] and not x["falls"] and not int(x["pit_entries"])
                 and not x["hill_climbed"])
     obstacle = task != "walk"
-    cells = [task, label, str(n), f"{straight}/{n}" if task == "walk" else "—", f"{falls}/{n}",
+    cells = [task, label, str(n), f"{straight}/{n}" if task == "walk" else "—",
+             f"{veer}/{n}" if task == "walk" else "—", f"{falls}/{n}",
              f"{entries}/{n}", f"{climbs}/{n}", f"{passed}/{n}" if obstacle else "—",
              f"{clean}/{n}" if obstacle else "—", ms([x["mean_speed_mps"] for x in e], 3),
              ms(onsets(d, task), 2) if obstacle else "—",
@@ -73,9 +77,9 @@ def main(args):
         if not path:
             sys.exit(f"argument {a!r}: want LABEL=DIR")
         runs.append((label, pathlib.Path(path)))
-    print("| task | controller | episodes | walk straight | falls | pit entries | hill climbs | passed | clean | "
+    print("| task | controller | episodes | walk straight | early veer | falls | pit entries | hill climbs | passed | clean | "
           "speed [m/s] | onset before edge [m] | roll std [rad] | pitch std [rad] | vertical std [mm] |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for task in TASKS:
         for label, path in runs:
             f = path / f"{task}.json"
