@@ -1,5 +1,6 @@
 //! The `hexapod` command line: raw arguments → validated settings → one library call.
 
+mod cmd_bench;
 mod cmd_bench_fuzz;
 mod cmd_bench_learner;
 mod cmd_bench_runtime;
@@ -59,7 +60,7 @@ enum Command {
     /// Benchmarks printing JSON.
     Bench {
         #[command(subcommand)]
-        what: BenchCmd,
+        what: cmd_bench::BenchCmd,
     },
     /// Generate a terrain height map: PNG, scale sidecar, preview; stats as JSON on stdout.
     Terrain {
@@ -225,101 +226,6 @@ enum Command {
 }
 
 #[derive(Subcommand)]
-enum BenchCmd {
-    /// Environment steps/s against a bare mj_step loop; 1- vs 2-thread scaling.
-    Sim {
-        /// Control steps per measurement.
-        #[arg(long, default_value_t = 3000)]
-        steps: usize,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// SAC gradient steps/s with the paper's networks at batch 256.
-    Learner {
-        /// SGEMM threads.
-        #[arg(long, default_value_t = 1)]
-        threads: usize,
-        /// Seconds to measure for.
-        #[arg(long, default_value_t = 5.0)]
-        seconds: f64,
-        /// SGEMM kernel (avx512, avx2-fma, neon, portable-fma, portable, matrixmultiply);
-        /// default: the fastest this CPU runs.
-        #[arg(long)]
-        kernel: Option<String>,
-        /// Also time the whole update with every fast kernel, interleaved.
-        #[arg(long)]
-        compare_kernels: bool,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// SAC training env steps/s against the learner's own update rate and the env's step rate.
-    Train {
-        /// Training config (SAC).
-        #[arg(long, default_value = "configs/sac_walk_quick.toml")]
-        config: PathBuf,
-        /// Env steps per timed repeat.
-        #[arg(long, default_value_t = 200)]
-        steps: u64,
-        /// Interleaved repeats.
-        #[arg(long, default_value_t = 5)]
-        repeats: usize,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// Mutation run of every loader (policy, checkpoint, height map + sidecar, eval folder, config).
-    Fuzz {
-        /// Mutants per loader.
-        #[arg(long, default_value_t = 10_000)]
-        per_loader: usize,
-        /// Seed of the mutations.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// µs per control step of the robot runtime (policy → servo targets).
-    Runtime {
-        /// Policy folders or files, one row each.
-        #[arg(long, num_args = 1.., default_values = ["policies/walk", "policies/blind"])]
-        policy: Vec<PathBuf>,
-        /// Control steps per actor.
-        #[arg(long, default_value_t = 20_000)]
-        steps: usize,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// Leg-odometry velocity estimate against the true velocity, nominal and under `deploy`.
-    Velocity {
-        /// Config whose env (gait prior included) is run.
-        #[arg(long, default_value = "configs/blind.toml")]
-        config: PathBuf,
-        /// Task.
-        #[arg(long, default_value = "walk")]
-        task: String,
-        /// Episodes per setting.
-        #[arg(long, default_value_t = 10)]
-        episodes: usize,
-        /// First terrain seed.
-        #[arg(long, default_value_t = 1_000_000_000)]
-        seed: u64,
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-    /// Physics timestep and integrator sweep with the fast tripod gait.
-    Timestep {
-        /// Print JSON (the only output format).
-        #[arg(long)]
-        json: bool,
-    },
-}
-
-#[derive(Subcommand)]
 enum ModelCmd {
     /// Write the JetHexa scene as a plain MJCF file that stock MuJoCo loads.
     Export {
@@ -354,25 +260,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Model { action: ModelCmd::Export { out } } => cmd_model::export(&out),
         Command::Model { action: ModelCmd::Info { .. } } => print_json(&cmd_model::info()?),
         Command::Model { action: ModelCmd::Servo { step, .. } } => print_json(&cmd_model::servo(step)?),
-        Command::Bench { what: BenchCmd::Sim { steps, .. } } => {
-            print_json(&hexapod_env::bench::bench_sim(steps)?)
-        }
-        Command::Bench { what: BenchCmd::Learner { threads, seconds, kernel, compare_kernels, .. } } => {
-            print_json(&cmd_bench_learner::run(threads, seconds, kernel.as_deref(), compare_kernels)?)
-        }
-        Command::Bench { what: BenchCmd::Train { config, steps, repeats, .. } } => {
-            print_json(&cmd_bench_train::run(&config, steps, repeats)?)
-        }
-        Command::Bench { what: BenchCmd::Fuzz { per_loader, seed, .. } } => {
-            cmd_bench_fuzz::run(per_loader, seed).map(|_| ())
-        }
-        Command::Bench { what: BenchCmd::Runtime { policy, steps, .. } } => {
-            print_json(&cmd_bench_runtime::run(&policy, steps)?)
-        }
-        Command::Bench { what: BenchCmd::Velocity { config, task, episodes, seed, .. } } => {
-            print_json(&cmd_bench_velocity::run(&config, cmd_eval::parse_task(&task)?, episodes, seed)?)
-        }
-        Command::Bench { what: BenchCmd::Timestep { .. } } => print_json(&cmd_bench_timestep::run()?),
+        Command::Bench { what } => cmd_bench::run(what),
         Command::Terrain { kind, seed, out, sets } => {
             print_json(&cmd_terrain::run(&kind, seed, &out, &sets)?)
         }
