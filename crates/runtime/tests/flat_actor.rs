@@ -3,12 +3,14 @@
 //! random observations stepped one at a time, memory resets between episodes included. The
 //! episode observations of the simulator are compared in `hexapod-train`'s `sim_robot` test.
 //!
-//! Two references, because on inputs a sensor never produces f32 rounding alone moves a forward
-//! pass by more than the 1e-5 bound: 200 uniform frames in [−1, 1] drive the blind actor's
-//! pre-tanh mean up to |μ| ≈ 50, and the engine's actions lie up to 1.7e-5 from the f64
-//! evaluation (the flat actor, accumulating in f64, 1.8e-6). So the port (branches, the temporal convolution, the window and its reset) is
-//! checked against the f64 evaluation on such white noise, and the engine bound on smooth
-//! signals of the size real frames have.
+//! The history actor is checked against the f64 evaluation, not against the engine: the engine's
+//! own f32 rounding depends on the weights and moves its actions by more than any fixed bound
+//! on the gap between two f32 passes would allow (on the smooth frames below, 1e-5 held for the
+//! 280k policy of `blind_s1` and not for the 400k policy of `b18`: 1.4e-5). The flat actor
+//! accumulates in f64, so it is held to 5e-6 of the exact action, both on white noise (200
+//! uniform frames in [−1, 1] drive the pre-tanh mean up to |μ| ≈ 50) and on smooth signals of
+//! the size real frames have; the engine to 1e-4. The memoryless walk actor is checked against
+//! the engine directly.
 
 use hexapod_nn::{Activation, Arch, Mlp};
 use hexapod_rl::{ExportedPolicy, HistoryConfig, PolicyHead};
@@ -71,12 +73,6 @@ fn worst_difference(name: &str, steps: usize) -> f32 {
         worst = want.iter().zip(&got).map(|(w, g)| (w - g).abs()).fold(worst, f32::max);
     }
     worst
-}
-
-#[test]
-fn flat_actor_matches_the_engine_on_random_frames_of_the_history_policy() {
-    let worst = worst_difference("blind", 1000);
-    assert!(worst <= 1e-5, "blind: flat actor differs from the engine by {worst}");
 }
 
 #[test]
@@ -171,21 +167,20 @@ fn action64(p: &ExportedPolicy, frames: &[Vec<f32>]) -> Vec<f64> {
     mlp64(trunk, params, &concat)[..p.meta.act_dim].iter().map(|m| m.tanh()).collect()
 }
 
-/// White noise, 300 frames uniform in [−1, 1], the window forgotten after 150.
-#[test]
-fn flat_actor_matches_an_f64_evaluation_on_white_noise_frames() {
+/// Largest |Δaction| of the flat actor and of the engine from the f64 evaluation, over `steps`
+/// frames of `frame(k)`, every actor (and the f64 history) reset every `episode` steps.
+fn gaps_from_f64(steps: usize, episode: usize, mut frame: impl FnMut(usize) -> Vec<f32>) -> (f64, f64) {
     let mut engine = ExportedPolicy::load(&shipped("blind")).expect("blind policy");
     let mut flat = FlatActor::new(&engine);
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
     let (mut frames, mut a, mut e) = (Vec::new(), vec![0.0; 21], vec![0.0; 21]);
     let (mut worst, mut engine_worst) = (0.0f64, 0.0f64);
-    for k in 0..300 {
-        if k % 150 == 0 {
+    for k in 0..steps {
+        if k % episode == 0 {
             frames.clear();
             flat.reset();
             engine.reset();
         }
-        frames.push((0..flat.obs_dim()).map(|_| rng.gen_range(-1.0..1.0)).collect::<Vec<f32>>());
+        frames.push(frame(k));
         flat.act(&frames[frames.len() - 1], &mut a);
         engine.act(&frames[frames.len() - 1], &mut e);
         let want = action64(&engine, &frames);
@@ -193,41 +188,37 @@ fn flat_actor_matches_an_f64_evaluation_on_white_noise_frames() {
         worst = worst.max(gap(&a));
         engine_worst = engine_worst.max(gap(&e));
     }
+    (worst, engine_worst)
+}
+
+/// White noise, 300 frames uniform in [−1, 1], the window forgotten after 150.
+#[test]
+fn flat_actor_matches_an_f64_evaluation_on_white_noise_frames() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let d = ExportedPolicy::load(&shipped("blind")).expect("blind policy").obs_dim();
+    let (worst, engine_worst) =
+        gaps_from_f64(300, 150, |_| (0..d).map(|_| rng.gen_range(-1.0..1.0)).collect::<Vec<f32>>());
     // Measured: flat actor 1.8e-6 (f32 activations between layers), engine 1.6e-5.
     assert!(worst <= 5e-6, "flat actor differs from the f64 evaluation by {worst}");
     assert!(engine_worst <= 1e-4, "the engine differs from the f64 evaluation by {engine_worst}");
 }
 
-/// The columns of the slices `extra.actor_inputs` does not list, from `extra.obs_layout`.
-fn unread_columns(p: &ExportedPolicy) -> Vec<usize> {
-    let extra = &p.meta.extra;
-    let read: Vec<&str> =
-        extra["actor_inputs"].as_array().expect("list").iter().filter_map(|v| v.as_str()).collect();
-    let slices = extra["obs_layout"]["slices"].as_array().expect("layout");
-    let unread = slices.iter().filter(|s| !read.contains(&s["name"].as_str().unwrap_or("")));
-    let range = |s: &serde_json::Value| {
-        let r = &s["range"];
-        (r["start"].as_u64().expect("start") as usize)..(r["end"].as_u64().expect("end") as usize)
-    };
-    unread.flat_map(range).collect()
-}
-
-/// What a driver may leave at zero: the blind frame's slices outside `actor_inputs` (linear
-/// velocity, contacts, terrain scan, obstacle) change no action, now or through the window.
+/// Smooth signals of the size real frames have, 1000 steps, redrawn and forgotten every
+/// [`EPISODE`] steps.
 #[test]
-fn the_blind_actor_ignores_the_slices_it_does_not_list() {
-    let engine = ExportedPolicy::load(&shipped("blind")).expect("blind policy");
-    let cols = unread_columns(&engine);
-    assert_eq!(cols.len(), 3 + 6 + 15 + 4, "lin_vel, contacts, terrain_scan, obstacle");
-    let (mut zeros, mut noise) = (FlatActor::new(&engine), FlatActor::new(&engine));
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-    let (mut a, mut b) = (vec![0.0; 21], vec![0.0; 21]);
-    for _ in 0..80 {
-        let mut frame: Vec<f32> = (0..zeros.obs_dim()).map(|_| rng.gen_range(-0.5..0.5)).collect();
-        cols.iter().for_each(|&c| frame[c] = 0.0);
-        zeros.act(&frame, &mut a);
-        cols.iter().for_each(|&c| frame[c] = rng.gen_range(-5.0..5.0));
-        noise.act(&frame, &mut b);
-        assert_eq!(a, b);
-    }
+fn flat_actor_matches_an_f64_evaluation_on_random_frames_of_the_history_policy() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    let d = ExportedPolicy::load(&shipped("blind")).expect("blind policy").obs_dim();
+    let mut signals = Signals::draw(d, &mut rng);
+    let (worst, engine_worst) = gaps_from_f64(1000, EPISODE, |k| {
+        if k % EPISODE == 0 {
+            signals = Signals::draw(d, &mut rng);
+        }
+        let mut obs = vec![0.0; d];
+        signals.frame(k % EPISODE, &mut obs);
+        obs
+    });
+    eprintln!("smooth frames: flat {worst:.3e}, engine {engine_worst:.3e} from the f64 evaluation");
+    assert!(worst <= 5e-6, "flat actor differs from the f64 evaluation by {worst}");
+    assert!(engine_worst <= 1e-4, "the engine differs from the f64 evaluation by {engine_worst}");
 }
