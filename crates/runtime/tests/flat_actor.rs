@@ -222,3 +222,37 @@ fn flat_actor_matches_an_f64_evaluation_on_random_frames_of_the_history_policy()
     assert!(worst <= 5e-6, "flat actor differs from the f64 evaluation by {worst}");
     assert!(engine_worst <= 1e-4, "the engine differs from the f64 evaluation by {engine_worst}");
 }
+
+/// The columns of the slices `extra.actor_inputs` does not list, from `extra.obs_layout`.
+fn unread_columns(p: &ExportedPolicy) -> Vec<usize> {
+    let extra = &p.meta.extra;
+    let read: Vec<&str> =
+        extra["actor_inputs"].as_array().expect("list").iter().filter_map(|v| v.as_str()).collect();
+    let slices = extra["obs_layout"]["slices"].as_array().expect("layout");
+    let unread = slices.iter().filter(|s| !read.contains(&s["name"].as_str().unwrap_or("")));
+    let range = |s: &serde_json::Value| {
+        let r = &s["range"];
+        (r["start"].as_u64().expect("start") as usize)..(r["end"].as_u64().expect("end") as usize)
+    };
+    unread.flat_map(range).collect()
+}
+
+/// What a driver may leave at zero: the blind frame's slices outside `actor_inputs` (linear
+/// velocity, contacts, terrain scan, obstacle) change no action, now or through the window.
+#[test]
+fn the_blind_actor_ignores_the_slices_it_does_not_list() {
+    let engine = ExportedPolicy::load(&shipped("blind")).expect("blind policy");
+    let cols = unread_columns(&engine);
+    assert_eq!(cols.len(), 3 + 6 + 15 + 4, "lin_vel, contacts, terrain_scan, obstacle");
+    let (mut zeros, mut noise) = (FlatActor::new(&engine), FlatActor::new(&engine));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let (mut a, mut b) = (vec![0.0; 21], vec![0.0; 21]);
+    for _ in 0..80 {
+        let mut frame: Vec<f32> = (0..zeros.obs_dim()).map(|_| rng.gen_range(-0.5..0.5)).collect();
+        cols.iter().for_each(|&c| frame[c] = 0.0);
+        zeros.act(&frame, &mut a);
+        cols.iter().for_each(|&c| frame[c] = rng.gen_range(-5.0..5.0));
+        noise.act(&frame, &mut b);
+        assert_eq!(a, b);
+    }
+}
