@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Re-create crates/replay/vendor/three-<version>/ from the npm registry and check it against the
-# committed copy. three 0.170.0 is the last release whose build/three.module.min.js is one file
+# committed copy (stored gzip-compressed). three 0.170.0 is the last release whose build/three.module.min.js is one file
 # (0.171 splits it into three.core.js + three.module.js), which the replay page inlines whole.
 set -euo pipefail
 version=0.170.0
@@ -17,5 +17,6 @@ if [ "$got" != "$sha_module" ]; then
   exit 1
 fi
 mkdir -p "$dest"
-cp "$tmp/package/build/three.module.min.js" "$tmp/package/LICENSE" "$dest/"
+gzip -9 -n -c "$tmp/package/build/three.module.min.js" > "$dest/three.module.min.js.gz"
+cp "$tmp/package/LICENSE" "$dest/"
 echo "three@$version in $dest"
