@@ -8,6 +8,7 @@
 //! every update's losses and may stop the run.
 
 use crate::env::{StepBatch, VecEnv};
+use crate::loop_time::{timed, LoopTime};
 use crate::mirror::Mirror;
 use crate::replay::{Batch, ReplayBuffer};
 use crate::RlError;
@@ -137,6 +138,9 @@ pub struct OffPolicyTrainer {
     pub env_steps: u64,
     /// Gradient steps so far.
     pub updates: u64,
+    /// Where the wall-clock time of [`Self::run`] went since this trainer was built (not
+    /// checkpointed: a resumed run's driver adds it to the totals it saved).
+    pub time: LoopTime,
     obs: Vec<f32>,
     act: Vec<f32>,
     step: StepBatch,
@@ -203,6 +207,7 @@ impl OffPolicyTrainer {
             cfg,
             env_steps: 0,
             updates: 0,
+            time: LoopTime::default(),
             obs,
             act: vec![0.0; n * a],
             step: StepBatch::new(n, o),
@@ -222,26 +227,34 @@ impl OffPolicyTrainer {
         let n = env.num_envs();
         let updates_per_vector_step = self.cfg.updates_per_step * n;
         for _ in 0..vector_steps {
-            self.choose_actions(agent, n);
+            let mut time = self.time;
+            timed(&mut time.act_s, || self.choose_actions(agent, n));
             let stepped = self.env_steps + n as u64;
             let overlap = self.cfg.overlap_env_step && self.may_update(stepped);
             let during = if overlap {
-                self.step_during_updates(agent, env, (updates_per_vector_step, stepped), hook)?
+                timed(&mut time.overlapped_s, || {
+                    self.step_during_updates(agent, env, (updates_per_vector_step, stepped), hook)
+                })?
             } else {
-                env.step(&self.act, &mut self.step)?;
+                timed(&mut time.env_s, || env.step(&self.act, &mut self.step))?;
                 ControlFlow::Continue(())
             };
-            if self.store_step(env.obs_dim(), env.act_dim(), hook).is_break() {
-                return Ok(ControlFlow::Break(()));
-            }
-            self.obs.copy_from_slice(&self.step.obs);
-            if during.is_break() {
+            let stored = timed(&mut time.store_s, || {
+                let flow = self.store_step(env.obs_dim(), env.act_dim(), hook);
+                self.obs.copy_from_slice(&self.step.obs);
+                flow
+            });
+            self.time = time;
+            if stored.is_break() || during.is_break() {
                 return Ok(ControlFlow::Break(()));
             }
             if !self.cfg.overlap_env_step && self.may_update(self.env_steps) {
                 let mut ctx =
                     UpdateCtx { replay: &self.replay, batch: &mut self.batch, updates: &mut self.updates };
-                if ctx.run(agent, updates_per_vector_step, self.env_steps, hook).is_break() {
+                let flow = timed(&mut self.time.update_s, || {
+                    ctx.run(agent, updates_per_vector_step, self.env_steps, hook)
+                });
+                if flow.is_break() {
                     return Ok(ControlFlow::Break(()));
                 }
             }

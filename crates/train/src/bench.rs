@@ -10,6 +10,7 @@
 //! 1 / (1/(4) + u/(3)) for `u` updates per step (`serial_bound`); the overlapped one (2) at
 //! most the learner's own rate (3)/u.
 
+use std::path::Path;
 use std::time::Instant;
 
 pub use hexapod_env::bench::Spread;
@@ -27,6 +28,9 @@ use crate::TrainError;
 pub struct TrainBench {
     /// Task of the config.
     pub task: String,
+    /// The actor the config builds (`paper`, `config` or `blind`): the blind one adds its history
+    /// window and encoder to acting and updating.
+    pub actor: String,
     /// Parallel envs.
     pub num_envs: usize,
     /// Env threads.
@@ -66,8 +70,8 @@ pub fn bench_train(cfg: &TrainConfig, steps: u64, repeats: usize) -> Result<Trai
     if steps == 0 || repeats == 0 {
         return Err(bad("`--steps` and `--repeats` must be positive"));
     }
-    let mut env = RlEnv::new(&cfg.env, cfg.num_envs, cfg.env_threads)?;
-    let mut learner = Learner::new(cfg, &mut env, cfg.seed, None)?;
+    let (mut env, blind) = crate::driver::build_env(cfg, Path::new("bench train"))?;
+    let mut learner = Learner::new(cfg, &mut env, cfg.seed, blind.as_ref())?;
     let warm = cfg.sac.replay.learning_starts + 2 * env.inner().len() as u64;
     let _ = learner.run(&mut env, warm, &mut |_, _| {}, &|| false)?;
     let mut rounds = Vec::with_capacity(repeats);
@@ -79,6 +83,7 @@ pub fn bench_train(cfg: &TrainConfig, steps: u64, repeats: usize) -> Result<Trai
     let (upd, envr) = (col(|r| r.learner), col(|r| r.env));
     Ok(TrainBench {
         task: format!("{:?}", cfg.env.task).to_lowercase(),
+        actor: format!("{:?}", cfg.actor).to_lowercase(),
         num_envs: cfg.num_envs,
         env_threads: cfg.env_threads,
         learner_threads: cfg.learner_threads,

@@ -76,6 +76,36 @@ pub struct RunSummary {
     pub first_success_step: Option<u64>,
     /// True when the run stopped before `total_steps` (Ctrl-C).
     pub stopped: bool,
+    /// Where `wall_s` went, over the first run and every resumption (absent from summaries
+    /// written before it was recorded: all zeros then).
+    #[serde(default)]
+    pub time: TimeSplit,
+}
+
+/// Training wall-clock time by part \[s\]. `wall_s` minus their sum is set-up, logging between
+/// chunks and the final checkpoint.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct TimeSplit {
+    /// The off-policy loop (acting, env steps, replay, gradient steps); zeros for PPO.
+    pub train_loop: hexapod_rl::LoopTime,
+    /// Periodic held-out evaluations \[s\].
+    pub eval_s: f64,
+    /// Writing checkpoints and policy files \[s\].
+    pub checkpoint_s: f64,
+}
+
+impl TimeSplit {
+    /// These totals plus `since` (eval and checkpoint time of this process) and the loop time
+    /// `learner` measured since it was built.
+    fn plus(&self, since: &TimeSplit, learner: &Learner) -> TimeSplit {
+        let lt = learner.loop_time().unwrap_or_default();
+        TimeSplit {
+            train_loop: self.train_loop.plus(&lt),
+            eval_s: self.eval_s + since.eval_s,
+            checkpoint_s: self.checkpoint_s + since.checkpoint_s,
+        }
+    }
 }
 
 fn read_state(path: &Path) -> Result<RunSummary, TrainError> {
@@ -132,18 +162,7 @@ pub fn train(
     }
     let mut state = if resume { read_state(&files.state)? } else { RunSummary::default() };
     hexapod_eval::io::write_atomic(&files.config, cfg.to_toml()?.as_bytes())?;
-    let mut env = RlEnv::new(&cfg.env, cfg.num_envs, cfg.env_threads)?;
-    let blind = match cfg.actor {
-        ActorChoice::Blind => Some(
-            cfg.blind
-                .resolve(env.inner().first().layout())
-                .map_err(|reason| TrainError::Config { path: files.config.clone(), reason })?,
-        ),
-        _ => None,
-    };
-    if let Some(h) = blind.as_ref().and_then(|b| b.history.clone()) {
-        env = env.with_history(h);
-    }
+    let (mut env, blind) = build_env(cfg, &files.config)?;
     // A resumed run restarts its episodes from seeds it has not used yet.
     let reset_seed = cfg.seed ^ state.env_steps.wrapping_mul(0x9E37_79B9_7F4A_7C15);
     let mut learner = Learner::new(cfg, &mut env, reset_seed, blind.as_ref())?;
@@ -156,6 +175,8 @@ pub fn train(
     log.event(json!({"event": if resume { "resume" } else { "start" }, "env_steps": learner.env_steps()}))?;
     let t0 = Instant::now();
     let wall0 = state.wall_s;
+    let time0 = state.time;
+    let mut since = TimeSplit::default();
     let extra = policy_extra(cfg, &env, blind.as_ref());
     let history = blind.and_then(|b| b.history);
     let mut next_ckpt = next_multiple(learner.env_steps(), cfg.checkpoint_every);
@@ -176,19 +197,43 @@ pub fn train(
         state.wall_s = wall0 + t0.elapsed().as_secs_f64();
         if cfg.eval_every > 0 && steps >= next_eval {
             next_eval = next_multiple(steps, cfg.eval_every);
+            let t = Instant::now();
             run_eval(cfg, &mut learner, &files, &mut state, &mut log, &extra, history.as_ref())?;
+            since.eval_s += t.elapsed().as_secs_f64();
         }
+        state.time = time0.plus(&since, &learner);
         if steps >= next_ckpt {
             next_ckpt = next_multiple(steps, cfg.checkpoint_every);
+            let t = Instant::now();
             checkpoint(cfg, &learner, &files, &state, &mut log, &extra)?;
+            since.checkpoint_s += t.elapsed().as_secs_f64();
         }
     }
     state.stopped = learner.env_steps() < cfg.total_steps;
     state.wall_s = wall0 + t0.elapsed().as_secs_f64();
+    state.time = time0.plus(&since, &learner);
     checkpoint(cfg, &learner, &files, &state, &mut log, &extra)?;
     log.finish()?;
     write_json(&dir.join("summary.json"), &state)?;
     Ok(state)
+}
+
+/// The training envs of `cfg` and, with `actor = "blind"`, its actor resolved on their layout
+/// (the envs then keep its window); errors name `config`.
+pub(crate) fn build_env(cfg: &TrainConfig, config: &Path) -> Result<(RlEnv, Option<BlindActor>), TrainError> {
+    let mut env = RlEnv::new(&cfg.env, cfg.num_envs, cfg.env_threads)?;
+    let blind = match cfg.actor {
+        ActorChoice::Blind => Some(
+            cfg.blind
+                .resolve(env.inner().first().layout())
+                .map_err(|reason| TrainError::Config { path: config.into(), reason })?,
+        ),
+        _ => None,
+    };
+    if let Some(h) = blind.as_ref().and_then(|b| b.history.clone()) {
+        env = env.with_history(h);
+    }
+    Ok((env, blind))
 }
 
 fn next_multiple(x: u64, every: u64) -> u64 {

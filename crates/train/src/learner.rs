@@ -99,6 +99,15 @@ impl Learner {
         }
     }
 
+    /// Where the off-policy loop's time went since this learner was built; `None` for PPO,
+    /// whose loop is not split.
+    pub fn loop_time(&self) -> Option<hexapod_rl::LoopTime> {
+        match self {
+            Learner::Sac(_, tr) | Learner::Td3(_, tr) => Some(tr.time),
+            Learner::Ppo(..) => None,
+        }
+    }
+
     /// Gradient steps (SAC/TD3) or iterations (PPO) so far.
     pub fn updates(&self) -> u64 {
         match self {

@@ -82,3 +82,17 @@ fn same_seed_same_blind_weights() {
     assert_eq!(read(&x), read(&y), "a fixed seed must give identical weights");
     let _ = (std::fs::remove_dir_all(&x), std::fs::remove_dir_all(&y));
 }
+
+#[test]
+fn the_training_bench_times_the_blind_actor_and_its_window() {
+    let b = hexapod_train::bench::bench_train(&quick(0), 20, 1).expect("bench");
+    assert_eq!(b.actor, "blind");
+    for r in [
+        &b.train_env_steps_per_s,
+        &b.overlapped_env_steps_per_s,
+        &b.learner_updates_per_s,
+        &b.env_steps_per_s,
+    ] {
+        assert!(r.median.is_finite() && r.median > 0.0, "{b:?}");
+    }
+}

@@ -47,5 +47,29 @@ fn quick_sac_run_writes_logs_checkpoint_config_and_resumes() {
     assert_eq!(resumed.env_steps, 2500);
     assert_eq!(resumed.updates, 2001);
     assert!(resumed.wall_s >= s.wall_s);
+    // The time split carries over the resumption and never exceeds the wall-clock time.
+    for (sum, part) in [(&s, "first"), (&resumed, "resumed")] {
+        let t = &sum.time;
+        let parts = [
+            t.train_loop.act_s,
+            t.train_loop.env_s,
+            t.train_loop.update_s,
+            t.train_loop.store_s,
+            t.eval_s,
+            t.checkpoint_s,
+        ];
+        assert!(parts.iter().all(|&x| x > 0.0), "{part}: {t:?}");
+        assert_eq!(t.train_loop.overlapped_s, 0.0, "{part}: the quick config does not overlap");
+        assert!(
+            t.train_loop.total_s() + t.eval_s + t.checkpoint_s <= sum.wall_s,
+            "{part}: {t:?} vs {}",
+            sum.wall_s
+        );
+    }
+    assert!(resumed.time.train_loop.update_s > s.time.train_loop.update_s);
+    assert!(resumed.time.eval_s > s.time.eval_s);
+    let saved: hexapod_train::RunSummary =
+        serde_json::from_str(&std::fs::read_to_string(&f.state).expect("state")).expect("state json");
+    assert_eq!(saved.time, resumed.time);
     let _ = std::fs::remove_dir_all(&dir);
 }
