@@ -83,7 +83,9 @@ pub fn set_elementwise(e: Elementwise) {
     ACTIVE.store(v, Ordering::Relaxed);
 }
 
-/// Whether the AVX2 build is active (the dispatch of [`elementwise!`]).
+/// Whether the AVX2 build is active (the dispatch of [`elementwise!`]; x86-64 only, the one
+/// target with a second build).
+#[cfg(target_arch = "x86_64")]
 #[inline]
 pub(crate) fn wide() -> bool {
     active_elementwise() == Elementwise::Avx2

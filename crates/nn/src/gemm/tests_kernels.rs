@@ -120,3 +120,68 @@ fn kernel_names_round_trip_and_unknown_is_an_error() {
     assert!(matches!(Kernel::from_name("sse9"), Err(KernelError::Unknown(_))));
     assert!(Kernel::detect().runs_here());
 }
+
+#[test]
+fn the_fastest_kernel_of_the_architecture_is_detected() {
+    #[cfg(target_arch = "aarch64")]
+    let expected = Kernel::Neon;
+    #[cfg(target_arch = "x86_64")]
+    let expected = if std::arch::is_x86_feature_detected!("avx512f") {
+        Kernel::Avx512
+    } else if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        Kernel::Avx2Fma
+    } else {
+        Kernel::Portable
+    };
+    #[cfg(not(any(target_arch = "aarch64", target_arch = "x86_64")))]
+    let expected = Kernel::Portable;
+    assert_eq!(Kernel::detect(), expected);
+}
+
+/// Operands with full 24-bit mantissas (a 64-bit LCG), so that a different summation order
+/// changes the bits of the result.
+fn operand_lcg(len: usize, seed: u64) -> Vec<f32> {
+    let mut x = seed;
+    (0..len)
+        .map(|_| {
+            x = x.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+            (x >> 40) as f32 / (1u64 << 24) as f32 - 0.5
+        })
+        .collect()
+}
+
+/// FNV-1a over the bits of a fused kernel's products of every [`SHAPES`] entry and kind.
+fn fused_bits_hash(kernel: Kernel) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325_u64;
+    for kind in [GemmKind::Nt, GemmKind::Nn, GemmKind::Tn] {
+        for (i, shape @ (m, n, k)) in SHAPES.into_iter().enumerate() {
+            let (a, b) = (operand_lcg(m * k, 2 * i as u64 + 1), operand_lcg(k * n, 2 * i as u64 + 2));
+            let mut c = operand_lcg(m * n, 99);
+            product_with(kernel, kind, shape, &a, &b, 1.0, &mut c).expect("kernel runs here");
+            for v in c {
+                h = (h ^ u64::from(v.to_bits())).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
+    h
+}
+
+#[test]
+fn fused_products_have_the_same_bits_on_every_architecture() {
+    // The value is what the AVX2/FMA kernel gives on x86-64 (AMD EPYC Zen 3); the aarch64 build
+    // (NEON, run under qemu-user by scripts/test-aarch64.sh) must give the same bits, so a policy
+    // trained on a PC acts bit for bit alike on the robot's ARM computer.
+    const X86_AVX2_FMA: u64 = 9_784_128_226_841_803_949;
+    let fused = [Kernel::Avx512, Kernel::Avx2Fma, Kernel::Neon, Kernel::PortableFma];
+    let available = Kernel::available();
+    let here: Vec<Kernel> = fused.into_iter().filter(|k| available.contains(k)).collect();
+    if here.is_empty() {
+        eprintln!("no fused kernel runs on this CPU: nothing to compare");
+        return;
+    }
+    for k in here {
+        assert_eq!(fused_bits_hash(k), X86_AVX2_FMA, "{k:?}");
+    }
+    // The hash tells roundings apart: the unfused kernel (a rounding after each multiply) differs.
+    assert_ne!(fused_bits_hash(Kernel::Portable), X86_AVX2_FMA);
+}
