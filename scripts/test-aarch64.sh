@@ -15,15 +15,8 @@ target=aarch64-unknown-linux-gnu
 
 die() { echo "test-aarch64: error: $*" >&2; exit 1; }
 
-apt_install() {
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-    echo "test-aarch64: installing $* with apt-get"
-    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null \
-      || die "apt-get install $* failed"
-  else
-    die "$1 is missing and cannot be installed here (needs root and apt-get); install it and rerun"
-  fi
-}
+# shellcheck source=apt-install.sh
+source "$root/scripts/apt-install.sh"
 
 libdir="$(rustc --print target-libdir --target "$target" 2>/dev/null || true)"
 if ! ls "$libdir"/libstd-*.rlib >/dev/null 2>&1; then

@@ -17,15 +17,8 @@ figure=0
 
 die() { echo "test-replay: error: $*" >&2; exit 1; }
 
-apt_install() {
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-    echo "test-replay: installing $* with apt-get"
-    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$@" >/dev/null \
-      || die "apt-get install $* failed"
-  else
-    die "$1 is missing and cannot be installed here (needs root and apt-get); install it and rerun"
-  fi
-}
+# shellcheck source=apt-install.sh
+source "$root/scripts/apt-install.sh"
 
 command -v chromium >/dev/null || apt_install chromium
 command -v chromium >/dev/null || die "chromium is still missing after installing it"
