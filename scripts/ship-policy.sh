@@ -29,9 +29,11 @@ if ! { [ -f "$from" ] && grep -q "\"run\": \"$run\"" "$from" && grep -q "\"polic
 fi
 cp "$run/summary.json" "$dest/train_summary.json" 2>/dev/null || cp "$run/checkpoint.json" "$dest/train_summary.json"
 if [ "$task" = blind ]; then
-  for t in walk avoid-pit avoid-slope mixed; do
-    "$bin" eval --policy "$dest" --task "$t" --episodes 200 --seed 2000000000 --json "$dest/eval_$t.json" > /dev/null
-  done
+  tasks="walk avoid-pit avoid-slope mixed"
+  tmp="$(mktemp -d)"
+  trap 'rm -rf "$tmp"' EXIT
+  TASKS="$tasks" scripts/eval-tasks.sh "$tmp" 2000000000 200 --policy "$dest" > /dev/null
+  for t in $tasks; do mv "$tmp/$t.json" "$dest/eval_$t.json"; done
   evals="$dest/eval_<task>.json"
 else
   "$bin" eval --policy "$dest" --task "$task" --episodes 20 --seed 2000000000 --json "$dest/eval.json" > /dev/null
