@@ -45,6 +45,9 @@ pub enum BenchCmd {
         /// Training config (SAC).
         #[arg(long, default_value = "configs/sac_walk_quick.toml")]
         config: PathBuf,
+        /// Override a config key, as for `hexapod train` (repeatable), e.g. --set learner_threads=2.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
         /// Env steps per timed repeat.
         #[arg(long, default_value_t = 200)]
         steps: u64,
@@ -112,8 +115,8 @@ pub fn run(what: BenchCmd) -> Result<()> {
         BenchCmd::Learner { threads, seconds, kernel, compare_kernels, .. } => {
             print_json(&cmd_bench_learner::run(threads, seconds, kernel.as_deref(), compare_kernels)?)
         }
-        BenchCmd::Train { config, steps, repeats, .. } => {
-            print_json(&cmd_bench_train::run(&config, steps, repeats)?)
+        BenchCmd::Train { config, sets, steps, repeats, .. } => {
+            print_json(&cmd_bench_train::run(&config, &sets, steps, repeats)?)
         }
         BenchCmd::Fuzz { per_loader, seed, .. } => cmd_bench_fuzz::run(per_loader, seed).map(|_| ()),
         BenchCmd::Runtime { policy, steps, .. } => print_json(&cmd_bench_runtime::run(&policy, steps)?),

@@ -36,7 +36,8 @@ fn stop_flag() -> Result<Arc<AtomicBool>> {
     Ok(stop)
 }
 
-fn load(path: &Path, sets: &[String]) -> Result<TrainConfig> {
+/// Loads a training config and applies `key=value` overrides, then validates the result.
+pub fn load(path: &Path, sets: &[String]) -> Result<TrainConfig> {
     let base = TrainConfig::load(path)?;
     let cfg = overrides::apply(&base, sets)?;
     cfg.validate().map_err(|e| anyhow::anyhow!("config `{}` after overrides: {e}", path.display()))?;

@@ -186,3 +186,15 @@ fn reflex_eval_defaults_to_the_short_gait_and_names_it() {
     assert_clean_error(&hexapod(&["eval", "--controller", "reflex", "--preset", "bogus"]), "bogus");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn the_training_bench_takes_the_train_commands_overrides() {
+    let cfg = configs().join("sac_walk_quick.toml");
+    let cfg = cfg.to_str().unwrap_or_default();
+    let base = ["bench", "train", "--config", cfg, "--steps", "5", "--repeats", "1", "--json"];
+    let out = hexapod(&[&base[..], &["--set", "learner_threads=2"]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    assert_eq!(v["learner_threads"], 2);
+    assert_clean_error(&hexapod(&[&base[..], &["--set", "learner_threadz=2"]].concat()), "learner_threadz");
+}

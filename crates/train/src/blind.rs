@@ -28,6 +28,20 @@ pub struct BlindActorConfig {
     pub trunk: Vec<usize>,
     /// The history encoder.
     pub history: HistorySpec,
+    /// What the twin critics read. Default `frame`.
+    pub critic: CriticInputs,
+}
+
+/// The critics' inputs: the asymmetric recipe or its symmetric ablation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CriticInputs {
+    /// The whole current frame: privileged slices and `lin_vel` included (asymmetric, DreamWaQ).
+    #[default]
+    Frame,
+    /// Only the current-frame slices the actor reads (`torso` and `legs`): a symmetric critic
+    /// that knows no more than the robot senses now (it does not read the window).
+    Sensed,
 }
 
 /// The window of past frames and its temporal convolution.
@@ -62,6 +76,7 @@ impl Default for BlindActorConfig {
             branch_width: 128,
             trunk: vec![256],
             history: HistorySpec::default(),
+            critic: CriticInputs::Frame,
         }
     }
 }
@@ -88,7 +103,7 @@ pub struct BlindActor {
     pub arch: ActorArch,
     /// The window, if any.
     pub history: Option<HistoryConfig>,
-    /// The frame columns the critics read (the whole frame).
+    /// The frame columns the critics read (`BlindActorConfig::critic`).
     pub critic_cols: Vec<Range<usize>>,
     /// Names of the slices the actor reads (frame and window), for `actor_inputs`.
     pub inputs: Vec<String>,
@@ -113,6 +128,12 @@ impl BlindActorConfig {
     pub fn resolve(&self, layout: &ObsLayout) -> Result<BlindActor, String> {
         let torso = cols_of(layout, "torso", &self.torso)?;
         let legs = cols_of(layout, "legs", &self.legs)?;
+        let frame = 0..layout.dim;
+        let critic_cols = match self.critic {
+            // One column range (a list, like a branch's columns).
+            CriticInputs::Frame => vec![frame],
+            CriticInputs::Sensed => torso.iter().chain(&legs).cloned().collect(),
+        };
         let w = self.branch_width;
         let mut branches = vec![
             BranchConfig { cols: torso, widths: vec![w], conv: None },
@@ -142,9 +163,7 @@ impl BlindActorConfig {
             None
         };
         let arch = ActorArch::Split { branches, hidden: self.trunk.clone() };
-        // The critics read the whole frame: one column range (a list, like a branch's columns).
-        let frame = 0..layout.dim;
-        Ok(BlindActor { arch, history, critic_cols: vec![frame], inputs })
+        Ok(BlindActor { arch, history, critic_cols, inputs })
     }
 }
 
@@ -174,6 +193,22 @@ mod tests {
         assert!(h.cols.iter().all(|r| r.end <= l.get("contacts").expect("privileged").range.start));
         assert_eq!(branches[2].cols, vec![l.dim..l.dim + h.width()]);
         assert_eq!(b.critic_cols, vec![0..l.dim]);
+    }
+
+    #[test]
+    fn a_sensed_critic_reads_the_actors_frame_slices_only() {
+        let l = layout();
+        let cfg = BlindActorConfig { critic: CriticInputs::Sensed, ..Default::default() };
+        let b = cfg.resolve(&l).expect("resolves");
+        let ActorArch::Split { branches, .. } = &b.arch else { panic!("split") };
+        let actor: Vec<_> = branches[..2].iter().flat_map(|b| b.cols.clone()).collect();
+        assert_eq!(b.critic_cols, actor);
+        let cols: Vec<usize> = b.critic_cols.iter().cloned().flatten().collect();
+        for name in NOT_SENSED {
+            if let Some(s) = l.get(name) {
+                assert!(cols.iter().all(|c| !s.range.contains(c)), "critic reads `{name}`");
+            }
+        }
     }
 
     #[test]

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""The blind policy's validation table (the checkpoint-selection view), from scripts/validate-blind.sh folders.
+
+    python3 scripts/blind-val-table.py LABEL=OUT [LABEL=OUT ...]
+
+OUT holds a/ and b/ (seeds 10⁹ ×10 and 3·10⁹ ×30: cells "a + b", of 160 episodes) and/or c/ (seed
+4·10⁹ ×100, of 400), each with walk, avoid-pit, avoid-slope and mixed .json from `hexapod eval --json`.
+One table per seed set present in every OUT. Columns: straight walks (0.4 ± 0.05 m/s, lateral
+≤ 0.25 m, no fall); pits and hills and courses clean (passed, no fall, no entry, no climb); episodes
+with a pit entry on avoid-pit and on mixed; episodes with a fall (all tasks); the sum of the four
+counts of good episodes. Selection rule of docs/blind.md: fewest entries and falls, then most clean."""
+import json
+import pathlib
+import sys
+
+TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
+HEAD = ("| policy | walk straight | pit clean | pit entries | hill clean | course clean | course entries "
+        "| falls (all tasks) | sum of clean |")
+
+
+def straight(x):
+    return abs(x["mean_speed_mps"] - 0.4) <= 0.05 and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"]
+
+
+def clean(x):
+    return x["passed_obstacle"] and not x["falls"] and not int(x["pit_entries"]) and not x["hill_climbed"]
+
+
+def counts(folder):
+    """(walk straight, pit clean, pit entries, hill clean, course clean, course entries, falls) of one seed set."""
+    eps = {}
+    for t in TASKS:
+        f = folder / f"{t}.json"
+        try:
+            eps[t] = json.loads(f.read_text())["episodes"]
+        except (OSError, ValueError, KeyError) as e:
+            sys.exit(f"{f}: {e}")
+    entries = {t: sum(1 for x in eps[t] if int(x["pit_entries"]) > 0) for t in TASKS}
+    return [sum(map(straight, eps["walk"])), sum(map(clean, eps["avoid-pit"])), entries["avoid-pit"],
+            sum(map(clean, eps["avoid-slope"])), sum(map(clean, eps["mixed"])), entries["mixed"],
+            sum(1 for t in TASKS for x in eps[t] if x["falls"])]
+
+
+def cells(per_set):
+    """Columns joined "a + b" over the seed sets; falls and the sum are totals."""
+    cols = [" + ".join(str(c[i]) for c in per_set) for i in range(6)]
+    falls = sum(c[6] for c in per_set)
+    good = sum(c[i] for c in per_set for i in (0, 1, 3, 4))
+    return cols + [str(falls), str(good)]
+
+
+def main(args):
+    runs = []
+    for a in args:
+        label, _, path = a.partition("=")
+        if not path:
+            sys.exit(f"argument {a!r}: want LABEL=OUT")
+        runs.append((label, pathlib.Path(path)))
+    if not runs:
+        sys.exit(__doc__)
+    for sets, total in ((["a", "b"], 160), (["c"], 400)):
+        if not all((p / s).is_dir() for _, p in runs for s in sets):
+            continue
+        rows = ["| " + " | ".join([label] + cells([counts(p / s) for s in sets])) + " |" for label, p in runs]
+        print(HEAD.replace("sum of clean", f"sum of clean (of {total})"))
+        print("|---|" + "---:|" * 8)
+        print("\n".join(rows) + "\n")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
