@@ -196,5 +196,6 @@ fn the_training_bench_takes_the_train_commands_overrides() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
     assert_eq!(v["learner_threads"], 2);
+    assert_eq!(v["task"], "walk");
     assert_clean_error(&hexapod(&[&base[..], &["--set", "learner_threadz=2"]].concat()), "learner_threadz");
 }

@@ -26,7 +26,7 @@ use crate::TrainError;
 /// Result of [`bench_train`] (per second of wall-clock time).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TrainBench {
-    /// Task of the config.
+    /// Task of the config, by its CLI name (`avoid-pit`).
     pub task: String,
     /// The actor the config builds (`paper`, `config` or `blind`): the blind one adds its history
     /// window and encoder to acting and updating.
@@ -82,7 +82,7 @@ pub fn bench_train(cfg: &TrainConfig, steps: u64, repeats: usize) -> Result<Trai
     let u = cfg.sac.replay.updates_per_step as f64;
     let (upd, envr) = (col(|r| r.learner), col(|r| r.env));
     Ok(TrainBench {
-        task: format!("{:?}", cfg.env.task).to_lowercase(),
+        task: cfg.env.task.name().to_string(),
         actor: format!("{:?}", cfg.actor).to_lowercase(),
         num_envs: cfg.num_envs,
         env_threads: cfg.env_threads,
