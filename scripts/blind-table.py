@@ -11,9 +11,10 @@ no fall, no entry, no climb); forward speed (mean ± std over episodes); evasion
 obstacle's near edge (mean ± std over the episodes that evade; per obstacle on `mixed`); roll, pitch and
 vertical std (means)."""
 import json
-import pathlib
 import statistics
 import sys
+
+from blind_episodes import clean, labelled, straight
 
 TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
 EARLY_VEER_M = 0.5
@@ -49,20 +50,18 @@ def onsets(d, task):
 def row(label, task, d):
     e = d["episodes"]
     n = len(e)
-    straight = sum(1 for x in e if abs(x["mean_speed_mps"] - 0.4) <= 0.05
-                   and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"])
+    walks = sum(map(straight, e))
     veer = sum(1 for x in e if x["evasion_onset_m"] is not None and x["evasion_onset_m"] < EARLY_VEER_M)
     falls = sum(1 for x in e if x["falls"])
     entries = sum(1 for x in e if int(x["pit_entries"]) > 0)
     climbs = sum(1 for x in e if x["hill_climbed"])
     passed = sum(1 for x in e if x["passed_obstacle"])
-    clean = sum(1 for x in e if x["passed_obstacle"] and not x["falls"] and not int(x["pit_entries"])
-                and not x["hill_climbed"])
+    good = sum(map(clean, e))
     obstacle = task != "walk"
-    cells = [task, label, str(n), f"{straight}/{n}" if task == "walk" else "—",
+    cells = [task, label, str(n), f"{walks}/{n}" if task == "walk" else "—",
              f"{veer}/{n}" if task == "walk" else "—", f"{falls}/{n}",
              f"{entries}/{n}", f"{climbs}/{n}", f"{passed}/{n}" if obstacle else "—",
-             f"{clean}/{n}" if obstacle else "—", ms([x["mean_speed_mps"] for x in e], 3),
+             f"{good}/{n}" if obstacle else "—", ms([x["mean_speed_mps"] for x in e], 3),
              ms(onsets(d, task), 2) if obstacle else "—",
              f"{statistics.mean(x['roll_std_rad'] for x in e):.3f}",
              f"{statistics.mean(x['pitch_std_rad'] for x in e):.3f}",
@@ -71,12 +70,7 @@ def row(label, task, d):
 
 
 def main(args):
-    runs = []
-    for a in args:
-        label, _, path = a.partition("=")
-        if not path:
-            sys.exit(f"argument {a!r}: want LABEL=DIR")
-        runs.append((label, pathlib.Path(path)))
+    runs = labelled(args)
     print("| task | controller | episodes | walk straight | early veer | falls | pit entries | hill climbs | passed | clean | "
           "speed [m/s] | onset before edge [m] | roll std [rad] | pitch std [rad] | vertical std [mm] |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")

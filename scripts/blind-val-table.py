@@ -10,20 +10,13 @@ One table per seed set present in every OUT. Columns: straight walks (0.4 ± 0.0
 with a pit entry on avoid-pit and on mixed; episodes with a fall (all tasks); the sum of the four
 counts of good episodes. Selection rule of docs/blind.md: fewest entries and falls, then most clean."""
 import json
-import pathlib
 import sys
+
+from blind_episodes import clean, labelled, straight
 
 TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
 HEAD = ("| policy | walk straight | pit clean | pit entries | hill clean | course clean | course entries "
         "| falls (all tasks) | sum of clean |")
-
-
-def straight(x):
-    return abs(x["mean_speed_mps"] - 0.4) <= 0.05 and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"]
-
-
-def clean(x):
-    return x["passed_obstacle"] and not x["falls"] and not int(x["pit_entries"]) and not x["hill_climbed"]
 
 
 def counts(folder):
@@ -50,12 +43,7 @@ def cells(per_set):
 
 
 def main(args):
-    runs = []
-    for a in args:
-        label, _, path = a.partition("=")
-        if not path:
-            sys.exit(f"argument {a!r}: want LABEL=OUT")
-        runs.append((label, pathlib.Path(path)))
+    runs = labelled(args, "OUT")
     if not runs:
         sys.exit(__doc__)
     for sets, total in ((["a", "b"], 160), (["c"], 400)):
