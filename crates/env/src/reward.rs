@@ -9,8 +9,8 @@
 //! - avoid total, eq. 18: r'_t = r_t − r_e
 //!
 //! Extra shaping terms (action rate, mechanical power, vertical velocity, the rate of the torso's
-//! height above the ground, lateral velocity, standing still, a pit's rim, a veer before anything is
-//! felt, a one-off termination penalty) exist for
+//! height above the ground, lateral velocity, standing still, standing still before anything is
+//! felt, a pit's rim, a veer before anything is felt, a one-off termination penalty) exist for
 //! experiments; their weights default to zero, so the default reward is the paper's.
 
 use serde::{Deserialize, Serialize};
@@ -64,6 +64,11 @@ pub struct RewardWeights {
     /// `lateral_velocity` weight a detour needs; this term charges that veer and leaves the
     /// detour itself free.
     pub drift: f64,
+    /// Weight on standing still, max(0, 1 − |v_h|/v_tar) as `stall`, while no felt obstacle
+    /// deflects the reference [per step] (`velocity = "detour"` only; 0 in the other modes).
+    /// Default 0. Added to `stall` before anything is felt and not after, so a slow walk on
+    /// ground that has given no cue costs more than slowing down in front of a felt pit.
+    pub cruise: f64,
 }
 
 impl Default for RewardWeights {
@@ -81,6 +86,7 @@ impl Default for RewardWeights {
             stall: 0.0,
             rim: 0.0,
             drift: 0.0,
+            cruise: 0.0,
         }
     }
 }
@@ -158,6 +164,16 @@ pub fn drift_penalty(v_drift: f64) -> f64 {
     v_drift * v_drift
 }
 
+/// Cruise penalty: [`stall_penalty`] while `cruising` (no felt obstacle deflects the detour
+/// reference), else 0.
+pub fn cruise_penalty(v_horizontal: f64, v_target: f64, cruising: bool) -> f64 {
+    if cruising {
+        stall_penalty(v_horizontal, v_target)
+    } else {
+        0.0
+    }
+}
+
 /// Termination penalty: 1 on the step that ends the episode as terminated, else 0.
 pub fn termination_penalty(terminated: bool) -> f64 {
     f64::from(u8::from(terminated))
@@ -189,6 +205,8 @@ pub struct RewardInputs<'a> {
     /// Torso velocity across the goal's bearing while no felt obstacle deflects the detour
     /// reference, else 0 [m/s] (0 outside `velocity = "detour"`).
     pub v_drift: f64,
+    /// No felt obstacle deflects the detour reference (false outside `velocity = "detour"`).
+    pub cruising: bool,
     /// This step's normalised action.
     pub action: &'a [f32],
     /// Previous step's normalised action.
@@ -228,6 +246,8 @@ pub struct RewardTerms {
     pub rim_raw: f64,
     /// v_d² [m²/s²].
     pub drift_raw: f64,
+    /// max(0, 1 − v_h/v_tar) while cruising, else 0.
+    pub cruise_raw: f64,
     /// +λ1·r_v.
     pub speed: f64,
     /// −λ2·r_θ.
@@ -252,13 +272,15 @@ pub struct RewardTerms {
     pub rim: f64,
     /// −w·v_d².
     pub drift: f64,
+    /// −w·cruise_raw.
+    pub cruise: f64,
     /// Sum of the weighted terms.
     pub total: f64,
 }
 
 impl RewardTerms {
     /// Number of weighted terms.
-    pub const N: usize = 12;
+    pub const N: usize = 13;
 
     /// Named weighted terms, for logging as `reward/<name>`.
     pub fn named(&self) -> [(&'static str, f64); Self::N] {
@@ -275,6 +297,7 @@ impl RewardTerms {
             ("stall", self.stall),
             ("rim", self.rim),
             ("drift", self.drift),
+            ("cruise", self.cruise),
         ]
     }
 }
@@ -295,6 +318,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         stall_raw: stall_penalty(x.v_horizontal, x.v_target),
         rim_raw: x.rim,
         drift_raw: drift_penalty(x.v_drift),
+        cruise_raw: cruise_penalty(x.v_horizontal, x.v_target, x.cruising),
         ..RewardTerms::default()
     };
     let r_t = walk_reward(w.speed, t.speed_raw, w.heading, t.heading_raw);
@@ -310,6 +334,7 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
     t.stall = -w.stall * t.stall_raw;
     t.rim = -w.rim * t.rim_raw;
     t.drift = -w.drift * t.drift_raw;
+    t.cruise = -w.cruise * t.cruise_raw;
     let paper = avoid_reward(r_t, -t.obstacle);
     t.total = paper
         + t.action_rate
@@ -320,7 +345,8 @@ pub fn compute(w: &RewardWeights, w_obstacle: f64, x: &RewardInputs<'_>) -> Rewa
         + t.termination
         + t.stall
         + t.rim
-        + t.drift;
+        + t.drift
+        + t.cruise;
     t
 }
 

@@ -17,7 +17,7 @@ use hexapod_env::reward::RewardTerms;
 use hexapod_env::StepInfo;
 
 /// Names of the raw terms, in the order [`row`] writes them.
-const RAW: [&str; 12] = [
+const RAW: [&str; 13] = [
     "speed_raw",
     "heading_raw",
     "obstacle_raw",
@@ -30,6 +30,7 @@ const RAW: [&str; 12] = [
     "stall_raw",
     "rim_raw",
     "drift_raw",
+    "cruise_raw",
 ];
 
 /// Measurements after the reward terms.
@@ -53,7 +54,7 @@ const MEASURED: [&str; 14] = [
 /// Names of the flag entries (0 or 1 in the row; Python turns them into `bool`).
 pub const FLAGS: [&str; 3] = ["fell", "in_pit", "diverged"];
 
-fn raw_values(t: &RewardTerms) -> [f64; 12] {
+fn raw_values(t: &RewardTerms) -> [f64; 13] {
     [
         t.speed_raw,
         t.heading_raw,
@@ -67,6 +68,7 @@ fn raw_values(t: &RewardTerms) -> [f64; 12] {
         t.stall_raw,
         t.rim_raw,
         t.drift_raw,
+        t.cruise_raw,
     ]
 }
 

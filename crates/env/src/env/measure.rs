@@ -59,19 +59,21 @@ impl HexapodEnv {
         let (vx, vy, vz) = (qvel[0], qvel[1], qvel[2]);
         let [forward, lateral] = heading_vel;
         let pos = sim.torso_pos();
-        // v of eq. 15, the heading eq. 16 is taken against, the lateral velocity, and the drift.
-        let (v, heading_ref, lateral, drift) = match self.cfg.velocity {
-            VelocityMode::Forward => (forward, ep.yaw0, lateral, 0.0),
-            VelocityMode::Horizontal => (vx.hypot(vy), ep.yaw0, lateral, 0.0),
+        // v of eq. 15, the heading eq. 16 is taken against, the lateral velocity, the drift, and
+        // whether nothing felt deflects the way (cruising).
+        let (v, heading_ref, lateral, (drift, cruising)) = match self.cfg.velocity {
+            VelocityMode::Forward => (forward, ep.yaw0, lateral, (0.0, false)),
+            VelocityMode::Horizontal => (vx.hypot(vy), ep.yaw0, lateral, (0.0, false)),
             VelocityMode::Goal => {
                 let b = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
-                (vx * b.cos() + vy * b.sin(), b, lateral, 0.0)
+                (vx * b.cos() + vy * b.sin(), b, lateral, (0.0, false))
             }
             VelocityMode::Detour => {
                 let r = detour_reference([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
                 let (d, h) = (r.velocity, r.heading);
                 let across = vy * d[0] - vx * d[1];
-                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, if r.deflected { 0.0 } else { across })
+                let drift = if r.deflected { (0.0, false) } else { (across, true) };
+                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, drift)
             }
         };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
@@ -88,6 +90,7 @@ impl HexapodEnv {
             v_horizontal: vx.hypot(vy),
             rim,
             v_drift: drift,
+            cruising,
             action,
             prev_action: &ep.prev_action[..self.act_dim],
             torque: &sim.data().actuator_force()[..18],

@@ -64,6 +64,7 @@ fn total_is_the_sum_of_weighted_terms_on_random_states() {
         stall: 2.0,
         rim: 4.0,
         drift: 30.0,
+        cruise: 0.7,
         ..Default::default()
     };
     for _ in 0..1000 {
@@ -83,6 +84,7 @@ fn total_is_the_sum_of_weighted_terms_on_random_states() {
             v_horizontal: rng.gen_range(0.0..1.0),
             rim: rng.gen_range(0.0..1.0),
             v_drift: rng.gen_range(-0.5..0.5),
+            cruising: rng.gen_bool(0.5),
             action: &a,
             prev_action: &p,
             torque: &tq,
@@ -104,6 +106,21 @@ fn drift_is_charged_only_through_its_input() {
     // Deflected by a felt obstacle (v_drift = 0): the same sideways velocity is free.
     let t = compute(&w, 0.0, &RewardInputs { v_drift: 0.0, ..x });
     assert_eq!((t.drift_raw, t.drift), (0.0, 0.0));
+}
+
+#[test]
+fn cruise_charges_a_slow_walk_only_before_anything_is_felt() {
+    let w = RewardWeights { stall: 0.5, cruise: 0.5, ..Default::default() };
+    let x = RewardInputs { v_target: 0.4, q_w: 1.0, v_horizontal: 0.3, cruising: true, ..Default::default() };
+    let t = compute(&w, 0.0, &x);
+    // 1 − 0.3/0.4 = 0.25 for both terms: stall + cruise = 1.0 × 0.25.
+    assert!((t.cruise_raw - 0.25).abs() < 1e-12 && (t.cruise + 0.125).abs() < 1e-12, "{t:?}");
+    assert!((t.stall + t.cruise + 0.25).abs() < 1e-12, "{t:?}");
+    // A felt obstacle deflects the way: only `stall` charges the same slow walk.
+    let t = compute(&w, 0.0, &RewardInputs { cruising: false, ..x });
+    assert_eq!((t.cruise_raw, t.cruise), (0.0, 0.0));
+    assert!((t.stall + 0.125).abs() < 1e-12, "{t:?}");
+    assert_eq!(cruise_penalty(0.5, 0.4, true), 0.0);
 }
 
 #[test]
