@@ -63,7 +63,7 @@ mod tests {
         let ins = mutate(&src, MutationKind::Insert, &mut rng);
         assert!((src.len() + 1..=src.len() + 16).contains(&ins.len()));
         let zero = mutate(&src, MutationKind::Zero, &mut rng);
-        assert!(zero.iter().any(|&b| b == 0) && zero.len() == src.len());
+        assert!(zero.contains(&0) && zero.len() == src.len());
         let again = mutate(&src, MutationKind::Flip, &mut ChaCha8Rng::seed_from_u64(3));
         assert_eq!(again, flip);
     }

@@ -72,8 +72,8 @@ impl HexapodEnv {
                 let r = detour_reference([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
                 let (d, h) = (r.velocity, r.heading);
                 let across = vy * d[0] - vx * d[1];
-                let drift = if r.deflected { (0.0, false) } else { (across, true) };
-                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, drift)
+                let unfelt = if r.deflected { (0.0, false) } else { (across, true) };
+                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, unfelt)
             }
         };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
