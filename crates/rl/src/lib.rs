@@ -48,6 +48,7 @@ pub mod bench;
 pub mod checkpoint;
 pub mod checksum;
 pub mod critic;
+pub mod dagger;
 pub mod env;
 pub mod export;
 pub mod history;
@@ -65,6 +66,7 @@ pub mod td3;
 
 pub use bench::{bench_learner, compare_elementwise, compare_kernels, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
+pub use dagger::{Dagger, DaggerConfig, DaggerLosses, DaggerTrainer};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
 pub use history::{FrameStack, HistoryConfig, HistoryPolicy};

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use hexapod_env::EnvConfig;
-use hexapod_rl::{PpoConfig, SacConfig, Td3Config};
+use hexapod_rl::{DaggerConfig, PpoConfig, SacConfig, Td3Config};
 use serde::{Deserialize, Serialize};
 
 use crate::TrainError;
@@ -19,6 +19,8 @@ pub enum Algo {
     Td3,
     /// Proximal Policy Optimisation.
     Ppo,
+    /// DAgger: a blind student distilled from a privileged teacher's policy (`[dagger]`).
+    Dagger,
 }
 
 impl Algo {
@@ -28,6 +30,7 @@ impl Algo {
             Algo::Sac => "sac",
             Algo::Td3 => "td3",
             Algo::Ppo => "ppo",
+            Algo::Dagger => "dagger",
         }
     }
 }
@@ -94,6 +97,8 @@ pub struct TrainConfig {
     pub td3: Td3Config,
     /// PPO settings (used when algo = ppo).
     pub ppo: PpoConfig,
+    /// DAgger settings (used when algo = dagger; the student is the `blind` actor).
+    pub dagger: DaggerConfig,
 }
 
 impl Default for TrainConfig {
@@ -119,6 +124,7 @@ impl Default for TrainConfig {
             sac: SacConfig::default(),
             td3: Td3Config::default(),
             ppo: PpoConfig::default(),
+            dagger: DaggerConfig::default(),
         }
     }
 }
@@ -152,8 +158,18 @@ impl TrainConfig {
                 return Err(format!("`{key}` must be positive"));
             }
         }
-        if self.actor == ActorChoice::Blind && self.algo != Algo::Sac {
-            return Err("`actor = \"blind\"` needs `algo = \"sac\"`".into());
+        if self.actor == ActorChoice::Blind && !matches!(self.algo, Algo::Sac | Algo::Dagger) {
+            return Err("`actor = \"blind\"` needs `algo = \"sac\"` or `\"dagger\"`".into());
+        }
+        if self.algo == Algo::Dagger {
+            if self.actor != ActorChoice::Blind {
+                return Err(
+                    "`algo = \"dagger\"` distils into the blind actor: set `actor = \"blind\"`".into()
+                );
+            }
+            if self.dagger.teacher.is_none() {
+                return Err("`algo = \"dagger\"` needs `dagger.teacher`, the teacher's policy file".into());
+            }
         }
         if self.policy_average >= 2 && !self.keep_checkpoint_policies {
             return Err("`policy_average` averages the kept checkpoint policies: set `keep_checkpoint_policies = true`".into());

@@ -35,6 +35,8 @@ pub enum Learner {
     Td3(Box<Td3>, Box<OffPolicyTrainer>),
     /// PPO.
     Ppo(Box<Ppo>, Box<PpoTrainer>),
+    /// DAgger: the blind student, its loop, the teacher.
+    Dagger(Box<hexapod_rl::Dagger>, Box<hexapod_rl::DaggerTrainer>, Box<hexapod_rl::ExportedPolicy>),
 }
 
 fn actor_for(choice: ActorChoice, own: &ActorArch, layout: &ObsLayout) -> ActorArch {
@@ -88,6 +90,10 @@ impl Learner {
                 let trainer = PpoTrainer::new(&ppo, env, seed)?;
                 Learner::Ppo(Box::new(ppo), Box::new(trainer))
             }
+            Algo::Dagger => {
+                let (student, trainer, teacher) = crate::distill::build(cfg, env, seed, blind)?;
+                Learner::Dagger(student, trainer, teacher)
+            }
         })
     }
 
@@ -96,6 +102,7 @@ impl Learner {
         match self {
             Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.env_steps,
             Learner::Ppo(_, tr) => tr.env_steps,
+            Learner::Dagger(_, tr, _) => tr.env_steps,
         }
     }
 
@@ -104,6 +111,7 @@ impl Learner {
     pub fn loop_time(&self) -> Option<hexapod_rl::LoopTime> {
         match self {
             Learner::Sac(_, tr) | Learner::Td3(_, tr) => Some(tr.time),
+            Learner::Dagger(_, tr, _) => Some(tr.time),
             Learner::Ppo(..) => None,
         }
     }
@@ -113,6 +121,7 @@ impl Learner {
         match self {
             Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.updates,
             Learner::Ppo(_, tr) => tr.iterations,
+            Learner::Dagger(_, tr, _) => tr.updates,
         }
     }
 
@@ -147,6 +156,9 @@ impl Learner {
                 let per_iter = (p.cfg.num_steps as u64 * n).max(1);
                 tr.run(p.as_mut(), env, env_steps.div_ceil(per_iter).max(1), hook!())?
             }
+            Learner::Dagger(s, tr, t) => {
+                tr.run(s.as_mut(), t.as_mut(), env, env_steps.div_ceil(n), hook!())?
+            }
         })
     }
 
@@ -156,6 +168,7 @@ impl Learner {
             Learner::Sac(a, _) => a.as_mut(),
             Learner::Td3(a, _) => a.as_mut(),
             Learner::Ppo(p, _) => p.as_mut(),
+            Learner::Dagger(s, ..) => s.as_mut(),
         }
     }
 
@@ -173,6 +186,9 @@ impl Learner {
             Learner::Ppo(p, tr) => {
                 Ok(checkpoint::save(path, &[p.as_ref() as &dyn Checkpoint, tr.as_ref()], meta)?)
             }
+            Learner::Dagger(s, tr, _) => {
+                Ok(checkpoint::save(path, &[s.as_ref() as &dyn Checkpoint, tr.as_ref()], meta)?)
+            }
         }
     }
 
@@ -184,6 +200,9 @@ impl Learner {
             Learner::Ppo(p, tr) => {
                 checkpoint::load(path, &mut [p.as_mut() as &mut dyn Checkpoint, tr.as_mut()])?
             }
+            Learner::Dagger(s, tr, _) => {
+                checkpoint::load(path, &mut [s.as_mut() as &mut dyn Checkpoint, tr.as_mut()])?
+            }
         };
         Ok(meta.into_iter().collect())
     }
@@ -194,6 +213,7 @@ impl Learner {
             Learner::Sac(a, _) => a.as_mut(),
             Learner::Td3(a, _) => a.as_mut(),
             Learner::Ppo(p, _) => p.as_mut(),
+            Learner::Dagger(s, ..) => s.as_mut(),
         };
         checkpoint::load(path, &mut [agent])?;
         Ok(())
@@ -205,6 +225,7 @@ impl Learner {
             Learner::Sac(a, _) => a.export_policy(path, extra)?,
             Learner::Td3(a, _) => a.export_policy(path, extra)?,
             Learner::Ppo(p, _) => p.export_policy(path, extra)?,
+            Learner::Dagger(s, ..) => s.export_policy(path, extra)?,
         }
         Ok(())
     }

@@ -7,6 +7,7 @@ pub mod artifacts;
 pub mod bench;
 pub mod blind;
 pub mod config;
+pub mod distill;
 pub mod driver;
 pub mod evaluate;
 pub mod kept;

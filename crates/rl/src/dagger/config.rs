@@ -1,0 +1,57 @@
+//! DAgger hyperparameters.
+
+use serde::{Deserialize, Serialize};
+
+/// DAgger configuration. The teacher is given by the caller (a policy over the env's frame
+/// columns); these are the student's schedule and the aggregate's size.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DaggerConfig {
+    /// The teacher's exported policy file (`policy_*.safetensors` of a run whose actor reads
+    /// the env's whole frame, privileged slices included). Required with `algo = "dagger"`;
+    /// a relative path is taken from the working directory. Default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub teacher: Option<std::path::PathBuf>,
+    /// Adam learning rate of the student (default 5e-4).
+    pub lr: f32,
+    /// Minibatch size \[labelled states\] (default 256).
+    pub batch_size: usize,
+    /// States kept in the aggregate; the oldest are overwritten once it is full \[states\]
+    /// (default 200 000: ≈ 1 GB at the blind actor's 1 250-float rows).
+    pub buffer_size: usize,
+    /// Env steps driven by the teacher alone before the first gradient step (default 5 000).
+    pub learning_starts: u64,
+    /// Env steps over which the teacher's share β of the executed actions falls linearly from
+    /// 1 to 0 after `learning_starts`; the student drives alone after that (default 50 000).
+    pub teacher_decay_steps: u64,
+    /// Gradient steps per env transition (default 1).
+    pub updates_per_step: usize,
+    /// Seed of the student's init, the β draws and the minibatches (`hexapod train` sets it
+    /// from the run's `seed`; default 1).
+    pub seed: u64,
+}
+
+impl Default for DaggerConfig {
+    fn default() -> Self {
+        Self {
+            teacher: None,
+            lr: 5e-4,
+            batch_size: 256,
+            buffer_size: 200_000,
+            learning_starts: 5_000,
+            teacher_decay_steps: 50_000,
+            updates_per_step: 1,
+            seed: 1,
+        }
+    }
+}
+
+impl DaggerConfig {
+    /// Rejects out-of-range values (named in the error).
+    pub fn validate(&self) -> Result<(), crate::RlError> {
+        crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("dagger.batch_size", self.batch_size as f64, 1.0, f64::MAX)?;
+        crate::check_range("dagger.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
+        crate::check_range("dagger.updates_per_step", self.updates_per_step as f64, 1.0, 64.0)
+    }
+}

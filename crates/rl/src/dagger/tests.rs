@@ -1,0 +1,163 @@
+use std::ops::ControlFlow;
+
+use super::aggregate::Aggregate;
+use super::loss::{imitation_loss_grad, teacher_share};
+use super::{Dagger, DaggerConfig, DaggerTrainer};
+use crate::env::VecEnv;
+use crate::nets::ActorArch;
+use crate::offpolicy::Policy;
+use crate::pendulum::Pendulum;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// A fixed nonlinear controller over the pendulum's `[cos θ, sin θ, θ̇]`.
+struct Teacher;
+
+impl Policy for Teacher {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        for i in 0..n {
+            let (c, s, w) = (obs[3 * i], obs[3 * i + 1], obs[3 * i + 2]);
+            out[i] = (-1.5 * s - 0.4 * w + 0.5 * c * w).tanh();
+        }
+    }
+}
+
+fn cfg() -> DaggerConfig {
+    DaggerConfig {
+        lr: 3e-3,
+        batch_size: 64,
+        buffer_size: 5_000,
+        learning_starts: 200,
+        teacher_decay_steps: 1_000,
+        ..DaggerConfig::default()
+    }
+}
+
+fn student(c: DaggerConfig) -> Dagger {
+    Dagger::new(c, ActorArch::Mlp { hidden: vec![32, 32] }, None, 3, 1, 1).expect("student")
+}
+
+fn train(c: DaggerConfig, steps: u64) -> Dagger {
+    let mut env = Pendulum::new(2);
+    let mut s = student(c.clone());
+    let mut tr = DaggerTrainer::new(c, &mut env, 3, 7).expect("reset");
+    let flow =
+        tr.run(&mut s, &mut Teacher, &mut env, steps, &mut |_| ControlFlow::Continue(())).expect("run");
+    assert!(flow.is_continue());
+    assert_eq!(tr.env_steps, 2 * steps);
+    s
+}
+
+/// Mean squared gap between student and teacher on the states the student visits.
+fn gap(s: &mut Dagger) -> f32 {
+    let mut env = Pendulum::new(4);
+    let mut obs = vec![0.0; 12];
+    env.reset(99, &mut obs).expect("reset");
+    let (mut a_s, mut a_t, mut step) = (vec![0.0; 4], vec![0.0; 4], crate::env::StepBatch::new(4, 3));
+    let mut sum = 0.0;
+    for _ in 0..200 {
+        s.act_deterministic(&obs, 4, &mut a_s);
+        Teacher.act_deterministic(&obs, 4, &mut a_t);
+        sum += a_s.iter().zip(&a_t).map(|(x, y)| (x - y) * (x - y)).sum::<f32>();
+        env.step(&a_s, &mut step).expect("step");
+        obs.copy_from_slice(&step.obs);
+    }
+    sum / 800.0
+}
+
+#[test]
+fn imitation_gradient_matches_finite_difference() {
+    let (n, a) = (3, 2);
+    let mut rng = ChaCha8Rng::seed_from_u64(3);
+    let head: Vec<f32> = (0..n * 2 * a).map(|_| rng.gen_range(-1.5..1.5)).collect();
+    let target: Vec<f32> = (0..n * a).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let mut g = vec![0.0; head.len()];
+    imitation_loss_grad(&head, &target, n, a, &mut g);
+    let mut scratch = vec![0.0; head.len()];
+    for k in 0..head.len() {
+        let (mut hp, mut hm) = (head.clone(), head.clone());
+        hp[k] += 1e-3;
+        hm[k] -= 1e-3;
+        let lp = imitation_loss_grad(&hp, &target, n, a, &mut scratch);
+        let lm = imitation_loss_grad(&hm, &target, n, a, &mut scratch);
+        let fd = (lp - lm) / 2e-3;
+        assert!((fd - g[k]).abs() < 1e-3, "entry {k}: {fd} vs {}", g[k]);
+    }
+    // The log σ half of every row carries no gradient.
+    assert!((0..n).all(|i| g[i * 2 * a + a..(i + 1) * 2 * a].iter().all(|&v| v == 0.0)));
+}
+
+/// By hand: tanh 0 = 0 against 0.5 and tanh(atanh 0.2) = 0.2 against −0.2 → (0.25 + 0.16)/2.
+#[test]
+fn imitation_loss_hand_computed() {
+    let head = [0.0, 0.0, 0.2f32.atanh(), 0.0];
+    let mut g = [0.0; 4];
+    let l = imitation_loss_grad(&head, &[0.5, -0.2], 2, 1, &mut g);
+    assert!((l - 0.205).abs() < 1e-6, "{l}");
+    assert!((g[0] + 0.5).abs() < 1e-6 && (g[2] - 0.4 * 0.96).abs() < 1e-5, "{g:?}");
+}
+
+#[test]
+fn teacher_share_falls_linearly_after_learning_starts() {
+    assert_eq!(teacher_share(0, 10, 100), 1.0);
+    assert_eq!(teacher_share(10, 10, 100), 1.0);
+    assert!((teacher_share(60, 10, 100) - 0.5).abs() < 1e-12);
+    assert_eq!(teacher_share(110, 10, 100), 0.0);
+    assert_eq!(teacher_share(5_000, 10, 100), 0.0);
+    assert_eq!(teacher_share(10, 10, 0), 0.0);
+}
+
+#[test]
+fn student_gradient_matches_finite_difference() {
+    let mut s = student(cfg());
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let rows: Vec<f32> = (0..4 * 3).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let target: Vec<f32> = (0..4).map(|_| rng.gen_range(-0.9..0.9)).collect();
+    s.loss_grad(&rows, &target, 4);
+    let g = s.grads.clone();
+    for k in (0..s.actor.params.len()).step_by(97) {
+        let p = s.actor.params[k];
+        s.actor.params[k] = p + 1e-2;
+        let lp = s.loss_grad(&rows, &target, 4);
+        s.actor.params[k] = p - 1e-2;
+        let lm = s.loss_grad(&rows, &target, 4);
+        s.actor.params[k] = p;
+        let fd = (lp - lm) / 2e-2;
+        assert!((fd - g[k]).abs() < 2e-3 * (1.0 + g[k].abs()), "param {k}: {fd} vs {}", g[k]);
+    }
+}
+
+#[test]
+fn the_student_learns_the_teacher_on_its_own_states() {
+    let mut untrained = student(cfg());
+    let mut trained = train(cfg(), 2_500);
+    let (before, after) = (gap(&mut untrained), gap(&mut trained));
+    assert!(after < 0.01 && after < before / 5.0, "gap {before} → {after}");
+}
+
+#[test]
+fn same_seed_same_student() {
+    let (a, b) = (train(cfg(), 400), train(cfg(), 400));
+    assert_eq!(a.actor.params, b.actor.params);
+    let c = train(DaggerConfig { seed: 2, ..cfg() }, 400);
+    assert_ne!(a.actor.params, c.actor.params);
+}
+
+#[test]
+fn the_aggregate_overwrites_its_oldest_state() {
+    let mut g = Aggregate::new(2, 1, 1);
+    for v in [1.0, 2.0, 3.0] {
+        g.push(&[v], &[-v]);
+    }
+    assert_eq!(g.len, 2);
+    let (mut rows, mut labels) = (vec![], vec![]);
+    g.sample(64, &mut ChaCha8Rng::seed_from_u64(0), &mut rows, &mut labels);
+    assert!(rows.contains(&3.0) && rows.contains(&2.0) && !rows.contains(&1.0));
+    assert!(rows.iter().zip(&labels).all(|(r, l)| *r == -*l));
+}
+
+#[test]
+fn a_zero_batch_is_a_config_error() {
+    let e = Dagger::new(DaggerConfig { batch_size: 0, ..cfg() }, ActorArch::default(), None, 3, 1, 1);
+    assert!(e.expect_err("refused").to_string().contains("dagger.batch_size"));
+}

@@ -1,0 +1,171 @@
+//! The DAgger loop. Each vector step: the teacher labels every env's state (it reads the first
+//! `frame_dim` columns of the row: the frame, without the student's window), the student acts,
+//! each env executes the teacher's action with probability β ([`teacher_share`]) and the
+//! student's otherwise, the labelled states join the aggregate, the envs step, and the student
+//! takes `updates_per_step × num_envs` Adam steps on minibatches of the aggregate.
+
+use std::ops::ControlFlow;
+
+use rand::Rng;
+
+use super::agent::{Dagger, DaggerLosses};
+use super::aggregate::Aggregate;
+use super::config::DaggerConfig;
+use super::loss::teacher_share;
+use crate::env::{StepBatch, VecEnv};
+use crate::loop_time::{timed, LoopTime};
+use crate::offpolicy::{Policy, TrainEvent};
+
+/// Loop state that persists between chunks.
+#[derive(Clone, Debug)]
+pub struct DaggerTrainer {
+    /// Schedule.
+    pub cfg: DaggerConfig,
+    /// Env transitions so far.
+    pub env_steps: u64,
+    /// Gradient steps so far.
+    pub updates: u64,
+    /// Where the wall-clock time of [`Self::run`] went since this trainer was built: acting
+    /// (teacher and student), env steps, storing, gradient steps.
+    pub time: LoopTime,
+    aggregate: Aggregate,
+    frame_dim: usize,
+    obs: Vec<f32>,
+    act: Vec<f32>,
+    teacher_in: Vec<f32>,
+    teacher_act: Vec<f32>,
+    step: StepBatch,
+    rows: Vec<f32>,
+    labels: Vec<f32>,
+}
+
+impl DaggerTrainer {
+    /// Resets `env` with `seed`; the teacher reads the first `frame_dim` columns of each row.
+    pub fn new<E: VecEnv>(
+        cfg: DaggerConfig,
+        env: &mut E,
+        frame_dim: usize,
+        seed: u64,
+    ) -> Result<Self, E::Error> {
+        let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        let mut obs = vec![0.0; n * o];
+        env.reset(seed, &mut obs)?;
+        Ok(Self {
+            aggregate: Aggregate::new(cfg.buffer_size, o, a),
+            cfg,
+            env_steps: 0,
+            updates: 0,
+            time: LoopTime::default(),
+            frame_dim: frame_dim.min(o),
+            obs,
+            act: vec![0.0; n * a],
+            teacher_in: vec![0.0; n * frame_dim.min(o)],
+            teacher_act: vec![0.0; n * a],
+            step: StepBatch::new(n, o),
+            rows: vec![],
+            labels: vec![],
+        })
+    }
+
+    /// Labelled states gathered (≤ `buffer_size`).
+    pub fn aggregate_len(&self) -> usize {
+        self.aggregate.len
+    }
+
+    /// Runs `vector_steps` vector steps. Returns `Ok(Break)` if the hook asked to stop.
+    pub fn run<E: VecEnv>(
+        &mut self,
+        student: &mut Dagger,
+        teacher: &mut dyn Policy,
+        env: &mut E,
+        vector_steps: u64,
+        hook: &mut dyn FnMut(TrainEvent<'_, DaggerLosses>) -> ControlFlow<()>,
+    ) -> Result<ControlFlow<()>, E::Error> {
+        let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        for _ in 0..vector_steps {
+            let mut time = self.time;
+            let beta = teacher_share(self.env_steps, self.cfg.learning_starts, self.cfg.teacher_decay_steps);
+            timed(&mut time.act_s, || self.choose_actions(student, teacher, (n, o, a), beta));
+            timed(&mut time.store_s, || {
+                for i in 0..n {
+                    self.aggregate.push(&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
+                }
+            });
+            timed(&mut time.env_s, || env.step(&self.act, &mut self.step))?;
+            self.obs.copy_from_slice(&self.step.obs);
+            self.env_steps += n as u64;
+            self.time = time;
+            if self.env_steps < self.cfg.learning_starts {
+                continue;
+            }
+            let mut update_s = self.time.update_s;
+            let flow = timed(&mut update_s, || self.regress(student, n, beta as f32, hook));
+            self.time.update_s = update_s;
+            if flow.is_break() {
+                return Ok(ControlFlow::Break(()));
+            }
+        }
+        Ok(ControlFlow::Continue(()))
+    }
+
+    /// The teacher's labels of the current rows, and the executed actions: each env's row is
+    /// the teacher's with probability `beta`, else the student's.
+    fn choose_actions(
+        &mut self,
+        student: &mut Dagger,
+        teacher: &mut dyn Policy,
+        dims: (usize, usize, usize),
+        beta: f64,
+    ) {
+        let ((n, o, a), d) = (dims, self.frame_dim);
+        for i in 0..n {
+            self.teacher_in[i * d..(i + 1) * d].copy_from_slice(&self.obs[i * o..i * o + d]);
+        }
+        teacher.act_deterministic(&self.teacher_in, n, &mut self.teacher_act);
+        if beta < 1.0 {
+            student.act_deterministic(&self.obs, n, &mut self.act);
+        }
+        for i in 0..n {
+            if beta >= 1.0 || student.rng.gen::<f64>() < beta {
+                self.act[i * a..(i + 1) * a].copy_from_slice(&self.teacher_act[i * a..(i + 1) * a]);
+            }
+        }
+    }
+
+    fn regress(
+        &mut self,
+        student: &mut Dagger,
+        n: usize,
+        beta: f32,
+        hook: &mut dyn FnMut(TrainEvent<'_, DaggerLosses>) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        let b = self.cfg.batch_size;
+        for _ in 0..self.cfg.updates_per_step * n {
+            self.aggregate.sample(b, &mut student.rng, &mut self.rows, &mut self.labels);
+            let imitation_loss = student.update(&self.rows, &self.labels, b);
+            self.updates += 1;
+            let losses = DaggerLosses { imitation_loss, teacher_share: beta };
+            let ev = TrainEvent::Update { env_steps: self.env_steps, updates: self.updates, losses: &losses };
+            if hook(ev).is_break() {
+                return ControlFlow::Break(());
+            }
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+impl crate::checkpoint::Checkpoint for DaggerTrainer {
+    /// Counters only: a resumed run gathers a fresh aggregate.
+    fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
+        w.u64("trainer.counters", &[self.env_steps, self.updates]);
+    }
+
+    fn load(
+        &mut self,
+        r: &crate::checkpoint::TensorReader<'_>,
+    ) -> Result<(), crate::checkpoint::CheckpointError> {
+        let c = r.u64("trainer.counters", 2)?;
+        (self.env_steps, self.updates) = (c[0], c[1]);
+        Ok(())
+    }
+}

@@ -1,0 +1,107 @@
+//! The teacher–student recipe in miniature: a privileged teacher (`actor = "config"` over the
+//! whole frame) trains, `algo = "dagger"` distils it into the blind actor, the student's policy
+//! reads no privileged slice and runs like a SAC blind policy; a teacher that does not fit the
+//! env is refused with its file and `dagger.teacher` named.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+use hexapod_rl::export::ExportedPolicy;
+use hexapod_train::blind::NOT_SENSED;
+use hexapod_train::config::ActorChoice;
+use hexapod_train::driver::RunFiles;
+use hexapod_train::{train, Algo, TrainConfig};
+
+fn quick(total: u64) -> TrainConfig {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/blind.toml");
+    let mut cfg = TrainConfig::load(&path).expect("blind config");
+    cfg.total_steps = total;
+    cfg.sac.replay.learning_starts = 100;
+    cfg.sac.replay.buffer_size = 1000;
+    cfg.dagger.learning_starts = 100;
+    cfg.dagger.teacher_decay_steps = 100;
+    cfg.dagger.buffer_size = 1000;
+    cfg.checkpoint_every = 300;
+    cfg.eval_every = 300;
+    cfg.eval_episodes = 1;
+    cfg.env.episode_seconds = Some(2.0);
+    cfg
+}
+
+fn dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hexapod-dagger-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn teacher() -> PathBuf {
+    let d = dir("teacher");
+    let cfg = TrainConfig { actor: ActorChoice::Config, ..quick(200) };
+    train(&cfg, &d, false, &AtomicBool::new(false)).expect("teacher");
+    RunFiles::new(&d).policy_last
+}
+
+fn student_cfg(teacher: &Path) -> TrainConfig {
+    let mut cfg = quick(300);
+    cfg.algo = Algo::Dagger;
+    cfg.dagger.teacher = Some(teacher.to_path_buf());
+    cfg
+}
+
+#[test]
+fn the_student_trains_reads_no_privileged_slice_and_repeats_for_a_seed() {
+    let t = teacher();
+    let inputs = |p: &Path| -> Vec<String> {
+        let policy = ExportedPolicy::load(p).expect("policy");
+        serde_json::from_value(policy.meta.extra["actor_inputs"].clone()).expect("list")
+    };
+    assert!(inputs(&t).iter().any(|n| n == "obstacle"), "the teacher reads the privileged frame");
+    let (a, b) = (dir("student-a"), dir("student-b"));
+    for d in [&a, &b] {
+        let s = train(&student_cfg(&t), d, false, &AtomicBool::new(false)).expect("student");
+        assert_eq!(s.env_steps, 300);
+        // One gradient step per env step from the 100th (learning_starts) on: 300 − 100 + 1.
+        assert_eq!(s.updates, 201);
+    }
+    let p = RunFiles::new(&a).policy_last;
+    let names = inputs(&p);
+    for name in &names {
+        assert!(!NOT_SENSED.contains(&name.trim_start_matches("history/")), "the student reads `{name}`");
+    }
+    let student = ExportedPolicy::load(&p).expect("student policy");
+    assert!(student.meta.history.is_some(), "the student keeps its window");
+    assert_eq!(student.meta.act_dim, 21);
+    let bytes = |d: &Path| std::fs::read(RunFiles::new(d).policy_last).expect("read");
+    assert_eq!(bytes(&a), bytes(&b), "same seed, same student");
+    let scalars = std::fs::read_to_string(a.join("scalars.csv")).expect("scalars");
+    assert!(scalars.contains("losses/imitation_loss") && scalars.contains("losses/teacher_share"));
+    for d in [a, b, t.parent().expect("run").to_path_buf()] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn a_teacher_that_does_not_fit_is_refused_by_file_and_key() {
+    let missing = Path::new("/nonexistent/teacher.safetensors");
+    let e =
+        train(&student_cfg(missing), &dir("missing"), false, &AtomicBool::new(false)).expect_err("no file");
+    assert!(e.to_string().contains("/nonexistent/teacher.safetensors"), "{e}");
+    // A blind SAC policy keeps a window: not a teacher.
+    let blind = dir("blind-teacher");
+    train(&quick(200), &blind, false, &AtomicBool::new(false)).expect("blind sac");
+    let p = RunFiles::new(&blind).policy_last;
+    let e = train(&student_cfg(&p), &dir("windowed"), false, &AtomicBool::new(false)).expect_err("windowed");
+    let msg = e.to_string();
+    assert!(msg.contains("dagger.teacher") && msg.contains("policy_last.safetensors"), "{msg}");
+    let _ = std::fs::remove_dir_all(blind);
+}
+
+#[test]
+fn dagger_needs_the_blind_actor_and_a_teacher() {
+    let mut cfg = quick(100);
+    cfg.algo = Algo::Dagger;
+    assert!(cfg.validate().expect_err("no teacher").contains("dagger.teacher"));
+    cfg.dagger.teacher = Some("t.safetensors".into());
+    cfg.actor = ActorChoice::Paper;
+    assert!(cfg.validate().expect_err("not blind").contains("actor = \"blind\""));
+}
