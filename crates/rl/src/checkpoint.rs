@@ -378,6 +378,17 @@ pub trait Checkpoint {
     fn load(&mut self, r: &TensorReader<'_>) -> Result<(), CheckpointError>;
 }
 
+/// A training loop's (env steps, gradient steps), as the `trainer.counters` tensor.
+pub(crate) fn save_counters(w: &mut TensorWriter, env_steps: u64, updates: u64) {
+    w.u64("trainer.counters", &[env_steps, updates]);
+}
+
+/// The (env steps, gradient steps) [`save_counters`] wrote.
+pub(crate) fn load_counters(r: &TensorReader<'_>) -> Result<(u64, u64), CheckpointError> {
+    let c = r.u64("trainer.counters", 2)?;
+    Ok((c[0], c[1]))
+}
+
 /// Saves `parts` into `path` atomically, with `metadata`.
 pub fn save(
     path: &Path,

@@ -404,15 +404,14 @@ pub fn evaluate<E: VecEnv>(
 impl crate::checkpoint::Checkpoint for OffPolicyTrainer {
     /// Counters only; pass `&trainer.replay` as another part to keep the replay buffer.
     fn save(&self, w: &mut crate::checkpoint::TensorWriter) {
-        w.u64("trainer.counters", &[self.env_steps, self.updates]);
+        crate::checkpoint::save_counters(w, self.env_steps, self.updates);
     }
 
     fn load(
         &mut self,
         r: &crate::checkpoint::TensorReader<'_>,
     ) -> Result<(), crate::checkpoint::CheckpointError> {
-        let c = r.u64("trainer.counters", 2)?;
-        (self.env_steps, self.updates) = (c[0], c[1]);
+        (self.env_steps, self.updates) = crate::checkpoint::load_counters(r)?;
         Ok(())
     }
 }
