@@ -51,6 +51,13 @@ pub struct ObsConfig {
     /// Append the privileged slices (`contacts`, `terrain_scan`, `obstacle`, group
     /// "privileged"; `crate::privileged`) for an asymmetric critic. Default false.
     pub privileged: bool,
+    /// Limit the privileged slices to what the body is about to touch [m]: with a value r,
+    /// `terrain_scan` points more than r ahead of the torso read 0, and `obstacle` reads zeros
+    /// while the torso is more than r from the obstacle's footprint (a pit's approach ring
+    /// included). For a teacher whose knowledge a blind student can infer (DAgger). Critics
+    /// read the same slices. Default none: the simulator's full knowledge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub privileged_reach_m: Option<f64>,
     /// Leg-odometry velocity estimate `lin_vel_est` (`crate::velocity_estimate`): what the robot
     /// can compute in place of the velocimeter. Off by default.
     pub velocity_estimate: crate::velocity_estimate::VelocityEstimateConfig,
@@ -66,6 +73,7 @@ impl Default for ObsConfig {
             joint_vel_scale: 0.1,
             noise: NoiseConfig::default(),
             privileged: false,
+            privileged_reach_m: None,
             velocity_estimate: Default::default(),
         }
     }
@@ -229,6 +237,7 @@ impl EnvConfig {
             ("obs.noise.joint_pos", n.joint_pos, 0.0, 1.0),
             ("obs.noise.joint_vel", n.joint_vel, 0.0, 10.0),
             ("detour.notice_m", self.detour.notice_m, 0.0, 2.0),
+            ("obs.privileged_reach_m", self.obs.privileged_reach_m.unwrap_or(0.0), 0.0, 5.0),
             ("detour.clearance_m", self.detour.clearance_m, 0.0, 1.0),
             ("obs.velocity_estimate.tau_s", self.obs.velocity_estimate.tau_s, 0.001, 10.0),
             ("action.coxa_scale", self.action.coxa_scale, 0.0, 2.0),

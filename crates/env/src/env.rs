@@ -370,7 +370,8 @@ impl HexapodEnv {
                 [q[0], q[1], q[2] - r]
             });
             let body = BodyState { pos: sim.torso_pos(), yaw: rpy(sim.torso_quat())[2], soles };
-            write_privileged(&self.terrain, &body, &mut prior_obs[n..n + PRIVILEGED_DIM]);
+            let reach = self.cfg.obs.privileged_reach_m;
+            write_privileged(&self.terrain, &body, reach, &mut prior_obs[n..n + PRIVILEGED_DIM]);
             n += PRIVILEGED_DIM;
         }
         let prev = &ep.prev_action[..self.act_dim];

@@ -35,8 +35,9 @@ pub struct BodyState {
     pub soles: [[f64; 3]; 6],
 }
 
-/// Write the privileged slices of `s` on `terrain` into `out` (`PRIVILEGED_DIM` wide).
-pub fn write_privileged(terrain: &Terrain, s: &BodyState, out: &mut [f64]) {
+/// Write the privileged slices of `s` on `terrain` into `out` (`PRIVILEGED_DIM` wide); with
+/// `reach` (m), only what lies within it ahead of the torso (`ObsConfig::privileged_reach_m`).
+pub fn write_privileged(terrain: &Terrain, s: &BodyState, reach: Option<f64>, out: &mut [f64]) {
     let hm = &terrain.heightmap;
     for (o, p) in out[..CONTACTS].iter_mut().zip(&s.soles) {
         *o = f64::from(u8::from(p[2] - hm.height_at_mujoco(p[0], p[1]) < CONTACT_GAP));
@@ -47,11 +48,26 @@ pub fn write_privileged(terrain: &Terrain, s: &BodyState, out: &mut [f64]) {
     for x in SCAN_X {
         for y in SCAN_Y {
             let (wx, wy) = (s.pos[0] + cs * x - sn * y, s.pos[1] + sn * x + cs * y);
-            out[k] = (hm.height_at_mujoco(wx, wy) - ground).clamp(-0.3, 0.3);
+            let seen = reach.is_none_or(|r| x <= r);
+            out[k] = if seen { (hm.height_at_mujoco(wx, wy) - ground).clamp(-0.3, 0.3) } else { 0.0 };
             k += 1;
         }
     }
-    out[k..k + OBSTACLE].copy_from_slice(&obstacle_features(terrain, s));
+    let ob = match reach {
+        Some(r) if footprint_distance(terrain, s) > r => [0.0; OBSTACLE],
+        _ => obstacle_features(terrain, s),
+    };
+    out[k..k + OBSTACLE].copy_from_slice(&ob);
+}
+
+/// Distance from the torso to the nearest obstacle's footprint (a pit's approach ring
+/// included) [m]; infinite without one.
+fn footprint_distance(terrain: &Terrain, s: &BodyState) -> f64 {
+    let d = |o: &Obstacle| {
+        let c = o.centre_m();
+        (c[0] - s.pos[0]).hypot(c[1] - s.pos[1]) - o.footprint_radius_m()
+    };
+    terrain.obstacles.iter().map(d).fold(f64::INFINITY, f64::min)
 }
 
 /// Kind, edge distance and bearing (sin, cos) of the nearest obstacle; zeros without one.
@@ -89,7 +105,7 @@ mod tests {
         let mut s = state_at(0.0, 0.0, 0.1, 0.3);
         s.soles = [[0.1, 0.0, 0.001]; 6];
         s.soles[2][2] = 0.05;
-        write_privileged(&t, &s, &mut out);
+        write_privileged(&t, &s, None, &mut out);
         assert_eq!(&out[..CONTACTS], &[1.0, 1.0, 0.0, 1.0, 1.0, 1.0]);
         assert!(out[CONTACTS..CONTACTS + SCAN].iter().all(|h| h.abs() < 1e-9));
         assert_eq!(&out[CONTACTS + SCAN..], &[0.0; OBSTACLE]);
@@ -104,7 +120,7 @@ mod tests {
         let d = p.rim_radius_m + 0.3;
         let z = t.heightmap.height_at_mujoco(cx - d, cy) + 0.1;
         let mut out = [0.0; PRIVILEGED_DIM];
-        write_privileged(&t, &state_at(cx - d, cy, z, 0.0), &mut out);
+        write_privileged(&t, &state_at(cx - d, cy, z, 0.0), None, &mut out);
         let ob = &out[CONTACTS + SCAN..];
         assert_eq!(ob[0], -1.0);
         assert!((ob[1] - 0.3).abs() < 1e-9, "edge distance {}", ob[1]);
@@ -112,5 +128,25 @@ mod tests {
         // The farthest scan row (0.5 m ahead, centre column) lies over the pit.
         let far_centre = out[CONTACTS + 4 * 3 + 1];
         assert!(far_centre < -0.05, "scan over the pit: {far_centre}");
+    }
+
+    /// With a reach of 0.2 m: 0.3 m before the rim (0.05 m outside the 0.25-m approach ring)
+    /// the pit is seen; 0.6 m farther back it is not, and scan rows beyond 0.2 m read 0.
+    #[test]
+    fn a_reach_hides_what_lies_beyond_it() {
+        let t = TerrainSpec::default_for(TerrainKind::Pit).generate(3).expect("pit");
+        let p = t.pit().expect("a pit terrain has a pit");
+        let (cx, cy) = (p.centre_m[0], p.centre_m[1]);
+        let at = |d: f64| {
+            let z = t.heightmap.height_at_mujoco(cx - d, cy) + 0.1;
+            let mut out = [0.0; PRIVILEGED_DIM];
+            write_privileged(&t, &state_at(cx - d, cy, z, 0.0), Some(0.2), &mut out);
+            out
+        };
+        let near = at(p.rim_radius_m + 0.3);
+        assert_eq!(near[CONTACTS + SCAN], -1.0, "seen from 0.05 m outside the ring");
+        assert!(near[CONTACTS + 3 * 3..CONTACTS + SCAN].iter().all(|&h| h == 0.0), "rows at 0.35, 0.5 m hidden");
+        let far = at(p.rim_radius_m + 0.9);
+        assert_eq!(&far[CONTACTS + SCAN..], &[0.0; OBSTACLE]);
     }
 }
