@@ -145,7 +145,10 @@ mod tests {
         };
         let near = at(p.rim_radius_m + 0.3);
         assert_eq!(near[CONTACTS + SCAN], -1.0, "seen from 0.05 m outside the ring");
-        assert!(near[CONTACTS + 3 * 3..CONTACTS + SCAN].iter().all(|&h| h == 0.0), "rows at 0.35, 0.5 m hidden");
+        assert!(
+            near[CONTACTS + 3 * 3..CONTACTS + SCAN].iter().all(|&h| h == 0.0),
+            "rows at 0.35, 0.5 m hidden"
+        );
         let far = at(p.rim_radius_m + 0.9);
         assert_eq!(&far[CONTACTS + SCAN..], &[0.0; OBSTACLE]);
     }

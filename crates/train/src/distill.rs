@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use hexapod_env::config::ObsConfig;
 use hexapod_rl::{Dagger, DaggerConfig, DaggerTrainer, ExportedPolicy};
 
 use crate::adapter::RlEnv;
@@ -18,9 +19,10 @@ fn refused(path: &Path, reason: String) -> TrainError {
     TrainError::Config { path: path.to_path_buf(), reason: format!("dagger.teacher: {reason}") }
 }
 
-/// Loads `path` and checks that it acts on `env`'s frame: no window, the same layout, the
-/// same action width. Errors name the file and `dagger.teacher`.
-pub fn load_teacher(path: &Path, env: &RlEnv) -> Result<ExportedPolicy, TrainError> {
+/// Loads `path` and checks that it acts on `env`'s frame: no window, the same layout and
+/// `[env.obs]` (`obs`, this run's) as it was trained on, the same action width. Errors name the
+/// file and `dagger.teacher`.
+pub fn load_teacher(path: &Path, env: &RlEnv, obs: &ObsConfig) -> Result<ExportedPolicy, TrainError> {
     let teacher = ExportedPolicy::load(path)?;
     let first = env.inner().first();
     let (frame, act) = (env.inner().obs_dim(), env.inner().act_dim());
@@ -44,6 +46,15 @@ pub fn load_teacher(path: &Path, env: &RlEnv) -> Result<ExportedPolicy, TrainErr
             "its observation layout is not this env's (train it with the same [env.obs])".into(),
         ));
     }
+    // Same layout, other contents (noise, the privileged reach): the teacher would read a frame
+    // it was not trained on.
+    let obs = serde_json::to_value(obs).map_err(|e| TrainError::Serialize(e.to_string()))?;
+    if teacher.meta.extra.get("env").and_then(|e| e.get("obs")).is_some_and(|o| *o != obs) {
+        return Err(refused(
+            path,
+            "it was trained with another [env.obs]; run the student with the teacher's".into(),
+        ));
+    }
     Ok(teacher)
 }
 
@@ -60,7 +71,7 @@ pub fn build(
         reason: "`algo = \"dagger\"` needs `actor = \"blind\"` and `dagger.teacher`".into(),
     };
     let (Some(b), Some(path)) = (blind, cfg.dagger.teacher.as_ref()) else { return Err(missing()) };
-    let teacher = load_teacher(path, env)?;
+    let teacher = load_teacher(path, env, &cfg.env.obs)?;
     let dc = DaggerConfig { seed, ..cfg.dagger.clone() };
     let (o, a, frame) = (env.obs_dim(), env.act_dim(), env.inner().obs_dim());
     let student = Dagger::new(dc.clone(), b.arch.clone(), b.history.clone(), o, a, cfg.learner_threads)?;

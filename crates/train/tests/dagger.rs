@@ -34,8 +34,8 @@ fn dir(tag: &str) -> PathBuf {
     d
 }
 
-fn teacher() -> PathBuf {
-    let d = dir("teacher");
+fn teacher(tag: &str) -> PathBuf {
+    let d = dir(&format!("teacher-{tag}"));
     let cfg = TrainConfig { actor: ActorChoice::Config, ..quick(200) };
     train(&cfg, &d, false, &AtomicBool::new(false)).expect("teacher");
     RunFiles::new(&d).policy_last
@@ -50,7 +50,7 @@ fn student_cfg(teacher: &Path) -> TrainConfig {
 
 #[test]
 fn the_student_trains_reads_no_privileged_slice_and_repeats_for_a_seed() {
-    let t = teacher();
+    let t = teacher("a");
     let inputs = |p: &Path| -> Vec<String> {
         let policy = ExportedPolicy::load(p).expect("policy");
         serde_json::from_value(policy.meta.extra["actor_inputs"].clone()).expect("list")
@@ -93,7 +93,15 @@ fn a_teacher_that_does_not_fit_is_refused_by_file_and_key() {
     let e = train(&student_cfg(&p), &dir("windowed"), false, &AtomicBool::new(false)).expect_err("windowed");
     let msg = e.to_string();
     assert!(msg.contains("dagger.teacher") && msg.contains("policy_last.safetensors"), "{msg}");
+    // The same layout with other contents: a teacher trained seeing everything, a student run
+    // that limits the privileged slices.
+    let t = teacher("b");
+    let mut cfg = student_cfg(&t);
+    cfg.env.obs.privileged_reach_m = Some(0.2);
+    let e = train(&cfg, &dir("reach"), false, &AtomicBool::new(false)).expect_err("other obs");
+    assert!(e.to_string().contains("[env.obs]"), "{e}");
     let _ = std::fs::remove_dir_all(blind);
+    let _ = std::fs::remove_dir_all(t.parent().expect("run"));
 }
 
 #[test]
