@@ -31,8 +31,6 @@ pub struct Dagger {
     pub actor: Network,
     /// Adam state of the student.
     pub actor_opt: Adam,
-    /// Gradient steps taken.
-    pub updates: u64,
     /// Random generator (β draws, minibatches).
     pub rng: ChaCha8Rng,
     arch: ActorArch,
@@ -63,7 +61,6 @@ impl Dagger {
             cache: actor.cache(cfg.batch_size),
             act_cache: actor.cache(1),
             grads: vec![0.0; actor.num_params()],
-            updates: 0,
             rng,
             arch,
             history,
@@ -107,7 +104,6 @@ impl Dagger {
             loss
         });
         self.threads = threads;
-        self.updates += 1;
         loss
     }
 
@@ -151,14 +147,12 @@ impl Checkpoint for Dagger {
     fn save(&self, w: &mut TensorWriter) {
         w.network("actor", &self.actor);
         w.adam("actor_adam", &self.actor_opt);
-        w.u64("dagger.updates", &[self.updates]);
         w.rng("dagger.rng", &self.rng);
     }
 
     fn load(&mut self, r: &TensorReader<'_>) -> Result<(), CheckpointError> {
         r.network("actor", &mut self.actor)?;
         r.adam("actor_adam", &mut self.actor_opt)?;
-        self.updates = r.u64("dagger.updates", 1)?[0];
         self.rng = r.rng("dagger.rng")?;
         Ok(())
     }

@@ -48,6 +48,7 @@ impl DaggerTrainer {
         seed: u64,
     ) -> Result<Self, E::Error> {
         let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
+        let frame_dim = frame_dim.min(o);
         let mut obs = vec![0.0; n * o];
         env.reset(seed, &mut obs)?;
         Ok(Self {
@@ -56,10 +57,10 @@ impl DaggerTrainer {
             env_steps: 0,
             updates: 0,
             time: LoopTime::default(),
-            frame_dim: frame_dim.min(o),
+            frame_dim,
             obs,
             act: vec![0.0; n * a],
-            teacher_in: vec![0.0; n * frame_dim.min(o)],
+            teacher_in: vec![0.0; n * frame_dim],
             teacher_act: vec![0.0; n * a],
             step: StepBatch::new(n, o),
             rows: vec![],
