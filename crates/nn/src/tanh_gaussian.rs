@@ -55,6 +55,13 @@ pub fn squash_log_std(h: f32) -> f32 {
     LOG_STD_MIN + 0.5 * (LOG_STD_MAX - LOG_STD_MIN) * (fastmath::tanh(h) + 1.0)
 }
 
+/// The raw output `h` whose squashed log-std is `log_std` (the inverse of [`squash_log_std`]),
+/// or `None` outside the open range `(LOG_STD_MIN, LOG_STD_MAX)`.
+pub fn raw_log_std(log_std: f32) -> Option<f32> {
+    let t = 2.0 * (log_std - LOG_STD_MIN) / (LOG_STD_MAX - LOG_STD_MIN) - 1.0;
+    (t.abs() < 1.0).then(|| t.atanh())
+}
+
 /// Samples `a = tanh(μ + σε)` for one row and returns `log π(a|s)`.
 /// `head` is the actor output row `[μ (d) ‖ h (d)]`; `eps`, `a` have length `d`.
 pub fn sample_row(head: &[f32], eps: &[f32], a: &mut [f32]) -> f32 {

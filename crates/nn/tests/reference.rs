@@ -17,7 +17,7 @@
 //! logp = torch.distributions.Normal(mu, ls.exp()).log_prob(u) - torch.log(1 - a * a)
 //! ```
 
-use hexapod_nn::tanh_gaussian::sample_row;
+use hexapod_nn::tanh_gaussian::{raw_log_std, sample_row, squash_log_std};
 use hexapod_nn::{Activation, NetSpec, Network};
 use rand::SeedableRng;
 
@@ -62,4 +62,17 @@ fn tanh_gaussian_log_prob_matches_pytorch() {
     let logp = sample_row(&head, &eps, &mut a);
     close(&a, &[0.319410214, -0.913437662, 0.995615629], "a");
     assert!((logp as f64 - 5.61809379).abs() < 1e-3, "logp {logp}");
+}
+
+#[test]
+fn raw_log_std_inverts_the_squash() {
+    // Python: t = 2 * (l + 5) / 7 - 1; h = math.atanh(t)  →  l = 0: 0.5 * math.log(2.5)
+    assert_eq!(raw_log_std(-1.5), Some(0.0), "the range's midpoint is h = 0");
+    assert!((raw_log_std(0.0).expect("in range") - 0.458_145_37).abs() < 1e-6);
+    for l in [-4.9f32, -2.0, 0.5, 1.9] {
+        let back = squash_log_std(raw_log_std(l).expect("in range"));
+        assert!((back - l).abs() < 1e-4, "{l} → {back}");
+    }
+    assert_eq!(raw_log_std(-5.0), None, "the bounds are never reached");
+    assert_eq!(raw_log_std(2.5), None);
 }

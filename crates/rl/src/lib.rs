@@ -60,6 +60,7 @@ pub mod offpolicy;
 pub mod pendulum;
 pub mod ppo;
 pub mod replay;
+pub mod replay_config;
 pub mod sac;
 pub mod seal;
 pub mod td3;
@@ -75,7 +76,7 @@ pub use mirror::{Mirror, MirrorMap, SignedPerm};
 pub use nets::{ActorArch, BranchConfig, ConvConfig};
 pub use normalize::RunningNorm;
 pub use offpolicy::{
-    evaluate, EvalResult, OffPolicyAgent, OffPolicyTrainer, Policy, ReplayConfig, TrainEvent,
+    evaluate, EvalResult, OffPolicyAgent, OffPolicyTrainer, Policy, ReplayConfig, TrainEvent, Warmup,
 };
 pub use pendulum::Pendulum;
 pub use ppo::{Ppo, PpoConfig, PpoLosses, PpoTrainer};

@@ -1,7 +1,7 @@
 //! The off-policy training loop shared by SAC and TD3 (Algorithm 1, lines 3–20).
 //!
 //! Each call of [`OffPolicyTrainer::run`] advances a given number of vector steps: act
-//! (uniform random actions before `learning_starts`), step all envs, store every transition
+//! (uniform random actions before `learning_starts`, unless `warmup = "policy"`), step all envs, store every transition
 //! (with the final observation of ended episodes as `s'`), then run
 //! `updates_per_step × num_envs` gradient steps on uniform minibatches. The caller drives the
 //! loop in chunks and checkpoints/evaluates between them; a hook sees every episode end and
@@ -14,53 +14,10 @@ use crate::replay::{Batch, ReplayBuffer};
 use crate::RlError;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::ops::ControlFlow;
 
-/// Replay buffer and update schedule.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ReplayConfig {
-    /// Replay capacity \[transitions\] (default 10⁶, Haarnoja et al. 2018).
-    pub buffer_size: usize,
-    /// Minibatch size \[transitions\] (default 256).
-    pub batch_size: usize,
-    /// Env transitions of uniform random actions before the first update (default 10⁴).
-    pub learning_starts: u64,
-    /// Gradient steps per env transition (default 1, Algorithm 1).
-    pub updates_per_step: usize,
-    /// Also store the left–right mirror image of every transition (default false; not in the paper,
-    /// see [`crate::mirror`]). Needs an env with [`VecEnv::mirror`]; the buffer then fills twice as
-    /// fast, while `learning_starts` and `updates_per_step` still count env transitions.
-    pub mirror: bool,
-    /// Step the envs on their own thread while the step's gradient steps run (default false).
-    /// The action is still chosen by the policy after every earlier update; the minibatches of
-    /// a step are then sampled before that step's transitions are stored (the newest
-    /// transition waits one step to become eligible), which is what lets the two run at once.
-    /// Results stay deterministic for a seed, but differ from the serial loop's.
-    pub overlap_env_step: bool,
-}
-
-impl Default for ReplayConfig {
-    fn default() -> Self {
-        Self {
-            buffer_size: 1_000_000,
-            batch_size: 256,
-            learning_starts: 10_000,
-            updates_per_step: 1,
-            mirror: false,
-            overlap_env_step: false,
-        }
-    }
-}
-
-impl ReplayConfig {
-    /// Rejects zero sizes.
-    pub fn validate(&self) -> Result<(), crate::RlError> {
-        crate::check_range("replay.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
-        crate::check_range("replay.batch_size", self.batch_size as f64, 1.0, f64::MAX)
-    }
-}
+pub use crate::replay_config::{ReplayConfig, Warmup};
 
 /// Why [`OffPolicyTrainer::new`] failed.
 #[derive(Debug, thiserror::Error)]
@@ -267,9 +224,10 @@ impl OffPolicyTrainer {
         env_steps >= self.cfg.learning_starts && self.replay.len > 0
     }
 
-    /// Uniform random actions before `learning_starts`, the agent's exploration after.
+    /// Uniform random actions before `learning_starts` (unless `warmup` gives the agent
+    /// those steps too), the agent's exploration after.
     fn choose_actions<A: OffPolicyAgent>(&mut self, agent: &mut A, n: usize) {
-        if self.env_steps < self.cfg.learning_starts {
+        if self.env_steps < self.cfg.learning_starts && self.cfg.warmup == Warmup::Uniform {
             let rng = agent.rng();
             self.act.iter_mut().for_each(|v| *v = rng.gen_range(-1.0..1.0));
         } else {

@@ -171,3 +171,21 @@ fn mirror_without_an_env_reflection_is_a_config_error() {
     let e = OffPolicyTrainer::new(replay, &mut Asymmetric(Pendulum::new(1)), 1).expect_err("no mirror");
     assert!(e.to_string().contains("replay.mirror"), "{e}");
 }
+
+#[test]
+fn a_policy_warmup_acts_with_the_agents_exploration() {
+    use hexapod_rl::{ReplayConfig, Warmup};
+    let base =
+        ReplayConfig { buffer_size: 500, batch_size: 8, learning_starts: 10_000, ..ReplayConfig::default() };
+    let actions = |replay: ReplayConfig| {
+        let (mut sac, mut env, mut trainer) = tiny_sac_on_pendulum(replay);
+        let flow = trainer.run(&mut sac, &mut env, 30, &mut |_| std::ops::ControlFlow::Continue(()));
+        assert!(flow.expect("run").is_continue());
+        trainer.replay.act[..30].to_vec()
+    };
+    let warm = actions(ReplayConfig { warmup: Warmup::Policy, ..base.clone() });
+    // The agent acting from step 0 with no update: the same draws from the same seed.
+    let acting = actions(ReplayConfig { learning_starts: 0, updates_per_step: 0, ..base.clone() });
+    assert_eq!(warm, acting, "the warm-up is the agent's own exploration");
+    assert_ne!(warm, actions(base), "uniform warm-up actions are not the agent's");
+}

@@ -48,6 +48,19 @@ pub enum ActorChoice {
     Blind,
 }
 
+/// A trained actor SAC starts from (`crate::init_actor`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitActor {
+    /// The policy file: a tanh-Gaussian actor of this run's architecture and window, trained
+    /// on this run's observation layout and `[env.obs]`.
+    pub policy: std::path::PathBuf,
+    /// Log-std (of the pre-tanh Gaussian, per action dimension) the exploration restarts from,
+    /// in (−5, 2); none keeps the policy's own. Default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub log_std: Option<f32>,
+}
+
 /// Everything that defines a training run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -89,6 +102,11 @@ pub struct TrainConfig {
     /// Start the agent (networks, optimiser state, temperature) from the checkpoint of this run
     /// folder — e.g. an avoid task from a walk run; counters and replay start empty. Default none.
     pub init_from: Option<std::path::PathBuf>,
+    /// Start SAC's actor from a policy file (`[init_actor]`; e.g. a DAgger student, to go on
+    /// under the reward with its own observations); critics, α and counters start fresh.
+    /// Default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub init_actor: Option<InitActor>,
     /// The environment.
     pub env: EnvConfig,
     /// SAC settings (used when algo = sac).
@@ -120,6 +138,7 @@ impl Default for TrainConfig {
             eval_episodes: 5,
             eval_seed: 1_000_000_000,
             init_from: None,
+            init_actor: None,
             env: EnvConfig::default(),
             sac: SacConfig::default(),
             td3: Td3Config::default(),
@@ -157,6 +176,12 @@ impl TrainConfig {
             if v == 0 {
                 return Err(format!("`{key}` must be positive"));
             }
+        }
+        if self.init_actor.is_some() && (self.algo != Algo::Sac || self.init_from.is_some()) {
+            return Err(
+                "`init_actor` starts SAC's actor from a policy: it needs `algo = \"sac\"` and no `init_from`"
+                    .into(),
+            );
         }
         if self.actor == ActorChoice::Blind && !matches!(self.algo, Algo::Sac | Algo::Dagger) {
             return Err("`actor = \"blind\"` needs `algo = \"sac\"` or `\"dagger\"`".into());

@@ -24,7 +24,6 @@ fn refused(path: &Path, reason: String) -> TrainError {
 /// file and `dagger.teacher`.
 pub fn load_teacher(path: &Path, env: &RlEnv, obs: &ObsConfig) -> Result<ExportedPolicy, TrainError> {
     let teacher = ExportedPolicy::load(path)?;
-    let first = env.inner().first();
     let (frame, act) = (env.inner().obs_dim(), env.inner().act_dim());
     if teacher.meta.history.is_some() {
         return Err(refused(
@@ -39,22 +38,7 @@ pub fn load_teacher(path: &Path, env: &RlEnv, obs: &ObsConfig) -> Result<Exporte
             format!("it maps {o} observations to {a} actions, this env has {frame} and {act}"),
         ));
     }
-    let layout = serde_json::to_value(first.layout()).map_err(|e| TrainError::Serialize(e.to_string()))?;
-    if teacher.meta.extra.get("obs_layout").is_some_and(|l| *l != layout) {
-        return Err(refused(
-            path,
-            "its observation layout is not this env's (train it with the same [env.obs])".into(),
-        ));
-    }
-    // Same layout, other contents (noise, the privileged reach): the teacher would read a frame
-    // it was not trained on.
-    let obs = serde_json::to_value(obs).map_err(|e| TrainError::Serialize(e.to_string()))?;
-    if teacher.meta.extra.get("env").and_then(|e| e.get("obs")).is_some_and(|o| *o != obs) {
-        return Err(refused(
-            path,
-            "it was trained with another [env.obs]; run the student with the teacher's".into(),
-        ));
-    }
+    crate::frame_check::same_frame(&teacher.meta, env, obs)?.map_err(|why| refused(path, why))?;
     Ok(teacher)
 }
 

@@ -170,6 +170,8 @@ pub fn train(
         learner.load(&files.checkpoint, cfg.checkpoint_replay)?;
     } else if let Some(from) = &cfg.init_from {
         learner.load_agent(&RunFiles::new(from).checkpoint)?;
+    } else if let Some(init) = &cfg.init_actor {
+        learner.init_actor(init, &env, &cfg.env.obs)?;
     }
     let mut log = RunLog::open(dir, resume, cfg.total_steps)?;
     log.event(json!({"event": if resume { "resume" } else { "start" }, "env_steps": learner.env_steps()}))?;

@@ -219,6 +219,22 @@ impl Learner {
         Ok(())
     }
 
+    /// Starts SAC's actor from `init`'s policy file (`crate::init_actor`).
+    pub fn init_actor(
+        &mut self,
+        init: &crate::config::InitActor,
+        env: &RlEnv,
+        obs: &hexapod_env::config::ObsConfig,
+    ) -> Result<(), TrainError> {
+        match self {
+            Learner::Sac(a, _) => crate::init_actor::apply(a, init, env, obs),
+            _ => Err(TrainError::Config {
+                path: init.policy.clone(),
+                reason: "init_actor.policy: only SAC starts from a policy file".into(),
+            }),
+        }
+    }
+
     /// Export the actor alone with `extra` metadata (action mapping, obs layout).
     pub fn export(&self, path: &Path, extra: serde_json::Value) -> Result<(), TrainError> {
         match self {

@@ -10,6 +10,8 @@ pub mod config;
 pub mod distill;
 pub mod driver;
 pub mod evaluate;
+pub mod frame_check;
+pub mod init_actor;
 pub mod kept;
 pub mod learner;
 pub mod runlog;

@@ -2,6 +2,8 @@
 //! privileged slice, keeps its own window so that it acts the same step by step as on the rows
 //! training stored, and a fixed seed gives the same weights.
 
+mod common;
+
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
@@ -13,21 +15,11 @@ use hexapod_train::driver::RunFiles;
 use hexapod_train::{train, TrainConfig};
 
 fn quick(total: u64) -> TrainConfig {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/blind.toml");
-    let mut cfg = TrainConfig::load(&path).expect("blind config");
-    cfg.total_steps = total;
-    cfg.sac.replay.learning_starts = 200;
-    cfg.sac.replay.buffer_size = 2000;
-    cfg.checkpoint_every = 400;
-    cfg.eval_every = 400;
-    cfg.eval_episodes = 1;
-    cfg.env.episode_seconds = Some(2.0);
-    cfg
+    common::quick_blind(total, 200, 400)
 }
 
 fn run(tag: &str, total: u64) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("hexapod-blind-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    let dir = common::fresh_dir("blind", tag);
     train(&quick(total), &dir, false, &AtomicBool::new(false)).expect("train");
     dir
 }

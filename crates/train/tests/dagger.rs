@@ -3,6 +3,8 @@
 //! reads no privileged slice and runs like a SAC blind policy; a teacher that does not fit the
 //! env is refused with its file and `dagger.teacher` named.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
@@ -13,25 +15,15 @@ use hexapod_train::driver::RunFiles;
 use hexapod_train::{train, Algo, TrainConfig};
 
 fn quick(total: u64) -> TrainConfig {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../configs/blind.toml");
-    let mut cfg = TrainConfig::load(&path).expect("blind config");
-    cfg.total_steps = total;
-    cfg.sac.replay.learning_starts = 100;
-    cfg.sac.replay.buffer_size = 1000;
+    let mut cfg = common::quick_blind(total, 100, 300);
     cfg.dagger.learning_starts = 100;
     cfg.dagger.teacher_decay_steps = 100;
     cfg.dagger.buffer_size = 1000;
-    cfg.checkpoint_every = 300;
-    cfg.eval_every = 300;
-    cfg.eval_episodes = 1;
-    cfg.env.episode_seconds = Some(2.0);
     cfg
 }
 
 fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("hexapod-dagger-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::fresh_dir("dagger", tag)
 }
 
 fn teacher(tag: &str) -> PathBuf {

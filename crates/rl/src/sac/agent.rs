@@ -24,7 +24,8 @@ use rand_distr::{Distribution, StandardNormal};
 pub struct SacLosses {
     /// Critic losses.
     pub critic: CriticLosses,
-    /// Actor objective `mean(α log π − min Q)`.
+    /// Actor objective `mean(α log π − min Q)`; this, `alpha_loss` and `log_pi` read 0 while
+    /// the actor waits (`actor_delay`).
     pub actor_loss: f32,
     /// Temperature loss (eq. 11).
     pub alpha_loss: f32,
@@ -231,8 +232,12 @@ impl Sac {
         self.compute_targets(b);
         self.critics.set_inputs(&b.obs, &b.act, b.n);
         let critic = self.critics.fit(&self.s.y[..b.n]);
-        let (actor_loss, log_pi) = self.actor_step(&b.obs, b.n);
-        let alpha_loss = self.alpha_step(log_pi);
+        let (actor_loss, log_pi, alpha_loss) = if self.updates < self.cfg.actor_delay {
+            (0.0, 0.0, 0.0)
+        } else {
+            let (actor_loss, log_pi) = self.actor_step(&b.obs, b.n);
+            (actor_loss, log_pi, self.alpha_step(log_pi))
+        };
         self.critics.update_targets(self.cfg.tau);
         self.updates += 1;
         SacLosses { critic, actor_loss, alpha_loss, alpha: self.alpha(), log_pi }

@@ -25,6 +25,10 @@ pub struct SacConfig {
     pub init_alpha: f32,
     /// Target entropy H₀ \[nats\]; `None` → −|A| (default).
     pub target_entropy: Option<f32>,
+    /// Gradient steps at the start in which only the critics learn; the actor and α stay as
+    /// they are (default 0). Fresh critics under an actor that starts trained (`init_actor`)
+    /// then learn its values before its gradient follows them.
+    pub actor_delay: u64,
     /// Actor architecture (default plain `[256, 256]`; the paper's split needs the env layout).
     pub actor: ActorArch,
     /// Critic hidden widths (default `[64, 256, 256]`, paper Fig. 7).
@@ -51,6 +55,7 @@ impl Default for SacConfig {
             autotune: true,
             init_alpha: 1.0,
             target_entropy: None,
+            actor_delay: 0,
             actor: ActorArch::default(),
             critic_hidden: paper_critic_hidden(),
             critic_cols: None,

@@ -3,6 +3,7 @@
 mod agent;
 mod config;
 mod head;
+mod init;
 pub mod update;
 
 pub use agent::{Sac, SacLosses};
