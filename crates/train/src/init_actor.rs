@@ -19,5 +19,8 @@ pub fn apply(sac: &mut Sac, init: &InitActor, env: &RlEnv, obs: &ObsConfig) -> R
         |why: String| TrainError::Config { path: path.clone(), reason: format!("init_actor.policy: {why}") };
     let policy = ExportedPolicy::load(path)?;
     crate::frame_check::same_frame(&policy.meta, env, obs)?.map_err(refused)?;
-    sac.init_actor(&policy, init.log_std).map_err(|e| refused(e.to_string()))
+    sac.init_actor(&policy, init.log_std).map_err(|e| match e {
+        hexapod_rl::RlError::Config(why) => refused(why),
+        e => refused(e.to_string()),
+    })
 }
