@@ -120,7 +120,7 @@ impl Sac {
         let critics = TwinCritic::with_cols(obs_dim, cols, act_dim, &cfg.critic_hidden, b, cfg.lr, &mut rng)?;
         let s = Scratch::new(b, act_dim);
         Ok(Self {
-            actor_opt: Adam::new(actor.num_params(), AdamConfig::with_lr(cfg.lr)),
+            actor_opt: Adam::new(actor.num_params(), AdamConfig::with_lr(cfg.actor_lr.unwrap_or(cfg.lr))),
             actor_cache: actor.cache(b),
             actor_grads: vec![0.0; actor.num_params()],
             act_cache: actor.cache(1),

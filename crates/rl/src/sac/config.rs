@@ -15,6 +15,10 @@ pub struct SacConfig {
     pub replay: ReplayConfig,
     /// Adam learning rate λ of actor, critics and temperature (default 3e-4).
     pub lr: f32,
+    /// The actor's own Adam learning rate; none (default) → `lr`. A smaller one keeps an actor
+    /// that starts trained (`init_actor`) near its start while fresh critics are still rough.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub actor_lr: Option<f32>,
     /// Discount γ (default 0.99).
     pub gamma: f32,
     /// Polyak coefficient τ of the target critics (default 0.005).
@@ -50,6 +54,7 @@ impl Default for SacConfig {
         Self {
             replay: ReplayConfig::default(),
             lr: 3e-4,
+            actor_lr: None,
             gamma: 0.99,
             tau: 0.005,
             autotune: true,
@@ -70,6 +75,7 @@ impl SacConfig {
     pub fn validate(&self) -> Result<(), crate::RlError> {
         self.replay.validate()?;
         crate::check_range("lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("actor_lr", self.actor_lr.unwrap_or(self.lr).into(), 0.0, 1.0)?;
         crate::check_range("gamma", self.gamma.into(), 0.0, 1.0)?;
         crate::check_range("tau", self.tau.into(), 0.0, 1.0)?;
         crate::check_range("init_alpha", self.init_alpha.into(), 1e-8, 1e6)

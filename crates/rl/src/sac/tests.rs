@@ -12,7 +12,11 @@ const A: usize = 2;
 const N: usize = 6;
 
 fn small_sac() -> (Sac, Vec<f32>, Vec<f32>) {
-    let cfg = SacConfig {
+    small_sac_with(|c| c)
+}
+
+fn small_sac_with(edit: impl FnOnce(SacConfig) -> SacConfig) -> (Sac, Vec<f32>, Vec<f32>) {
+    let cfg = edit(SacConfig {
         replay: ReplayConfig { batch_size: N, ..ReplayConfig::default() },
         actor: ActorArch::Split {
             branches: vec![
@@ -24,7 +28,7 @@ fn small_sac() -> (Sac, Vec<f32>, Vec<f32>) {
         critic_hidden: vec![7, 6],
         init_alpha: 0.3,
         ..SacConfig::default()
-    };
+    });
     let sac = Sac::new(cfg, O, A, 1).expect("sac");
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let obs = (0..N * O).map(|_| rng.gen_range(-1.0..1.0)).collect();
@@ -95,4 +99,27 @@ fn actor_loss_gradient_matches_finite_differences() {
         &grad,
     );
     assert!(err < 2e-2, "actor loss gradient error {err}");
+}
+
+#[test]
+fn the_actor_waits_out_actor_delay_then_steps_at_actor_lr() {
+    let (mut sac, obs, act) = small_sac_with(|c| SacConfig { actor_delay: 2, actor_lr: Some(1e-5), ..c });
+    let mut b = crate::replay::Batch::new(N, O, A);
+    (b.obs, b.next_obs, b.act) = (obs.clone(), obs.iter().map(|v| -v).collect(), act);
+    b.rew = (0..N).map(|i| i as f32 - 2.0).collect();
+    let max_step = |a: &[f32], b: &[f32]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max);
+    let (actor0, critic0, alpha0) =
+        (sac.actor.params.clone(), sac.critics.q[0].net.params.clone(), sac.alpha());
+    for _ in 0..2 {
+        sac.update(&b);
+    }
+    assert_eq!(sac.actor.params, actor0, "the actor stepped during actor_delay");
+    assert_eq!(sac.alpha(), alpha0, "α stepped during actor_delay");
+    // Adam's steps are at most ≈ its learning rate per parameter: the critics' 3e-4, the actor's 1e-5.
+    assert!(max_step(&sac.critics.q[0].net.params, &critic0) > 1e-4, "the critics did not learn");
+    let actor1 = sac.actor.params.clone();
+    sac.update(&b);
+    let step = max_step(&sac.actor.params, &actor1);
+    assert!(step > 0.0 && step <= 1.01e-5, "actor step {step} after the delay");
+    assert_ne!(sac.alpha(), alpha0, "α did not step after the delay");
 }
