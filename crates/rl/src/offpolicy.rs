@@ -1,9 +1,9 @@
 //! The off-policy training loop shared by SAC and TD3 (Algorithm 1, lines 3–20).
 //!
 //! Each call of [`OffPolicyTrainer::run`] advances a given number of vector steps: act
-//! (uniform random actions before `learning_starts`, unless `warmup = "policy"`), step all envs, store every transition
-//! (with the final observation of ended episodes as `s'`), then run
-//! `updates_per_step × num_envs` gradient steps on uniform minibatches. The caller drives the
+//! (uniform random actions before `learning_starts`, unless `warmup = "policy"`), step all
+//! envs, store every transition (with the final observation of ended episodes as `s'`), then
+//! run `updates_per_step × num_envs` gradient steps on uniform minibatches. The caller drives the
 //! loop in chunks and checkpoints/evaluates between them; a hook sees every episode end and
 //! every update's losses and may stop the run.
 
