@@ -7,7 +7,7 @@
 
 use super::config::SacConfig;
 use super::head::{backward_rows, sample_rows, HeadRows};
-use super::update::{actor_objective, alpha_loss, soft_q_target};
+use super::update::{actor_objective, alpha_loss, bc_penalty_grad, bc_weight, soft_q_target};
 use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::critic::{ActorQ, CriticLosses, TwinCritic};
 use crate::offpolicy::{OffPolicyAgent, Policy};
@@ -33,16 +33,18 @@ pub struct SacLosses {
     pub alpha: f32,
     /// Batch mean of `log π(a|s)`.
     pub log_pi: f32,
+    /// The behaviour-cloning pull (`bc`; included in `actor_loss`).
+    pub bc_loss: f32,
 }
 
 /// Per-update scratch buffers (allocated once per batch size).
 #[derive(Clone, Debug)]
-struct Scratch {
+pub(crate) struct Scratch {
     eps: Vec<f32>,
     act: Vec<f32>,
     logp: Vec<f32>,
     min_q: Vec<f32>,
-    y: Vec<f32>,
+    pub(crate) y: Vec<f32>,
     da: Vec<f32>,
     std: Vec<f32>,
     dls_dh: Vec<f32>,
@@ -105,7 +107,7 @@ pub struct Sac {
     actor_cache: NetCache,
     pub(crate) actor_grads: Vec<f32>,
     act_cache: NetCache,
-    s: Scratch,
+    pub(crate) s: Scratch,
     threads: Threads,
 }
 
@@ -178,29 +180,41 @@ impl Sac {
         }
     }
 
-    /// Actor step (eq. 9–10); returns (actor objective, mean log π).
-    fn actor_step(&mut self, obs: &[f32], n: usize) -> (f32, f32) {
-        let r = self.actor_loss_grad(obs, n, true);
+    /// Actor step (eq. 9–10); returns (actor objective, mean log π, behaviour-cloning pull).
+    fn actor_step(&mut self, obs: &[f32], act: &[f32], n: usize) -> (f32, f32, f32) {
+        let r = self.actor_loss_grad(obs, act, n, true);
         self.actor_opt.step(&mut self.actor.params, &self.actor_grads);
         r
     }
 
-    /// Actor objective `mean(α log π − min Q)` and its gradient w.r.t. φ into `actor_grads`
-    /// (eq. 10); `resample = false` reuses the previous noise ε (finite-difference tests).
-    pub(crate) fn actor_loss_grad(&mut self, obs: &[f32], n: usize, resample: bool) -> (f32, f32) {
+    /// Actor objective `mean(α log π − min Q)` plus the `bc` pull towards the stored actions
+    /// `act`, and its gradient w.r.t. φ into `actor_grads` (eq. 10); `resample = false` reuses
+    /// the previous noise ε (finite-difference tests). The pull's weight scales with the mean |ŷ|
+    /// of the last targets, which do not depend on φ.
+    pub(crate) fn actor_loss_grad(
+        &mut self,
+        obs: &[f32],
+        act: &[f32],
+        n: usize,
+        resample: bool,
+    ) -> (f32, f32, f32) {
         let (a, alpha) = (self.act_dim, self.alpha());
+        let k = self.updates.saturating_sub(self.cfg.actor_delay);
+        let mean_abs_y = self.s.y[..n].iter().map(|y| y.abs()).sum::<f32>() / n as f32;
+        let w = bc_weight(self.cfg.bc, self.cfg.bc_decay, k, mean_abs_y);
         self.sample_actions(obs, n, resample);
         self.critics.set_inputs(obs, &self.s.act, n);
         // ∂L/∂a = −(1/n)·∂min Q/∂a ; ∂L/∂log π = α/n.
         let mean_q = self.critics.action_grad(n, ActorQ::Min, -1.0 / n as f32, &mut self.s.da);
         let mean_logp = self.s.logp[..n].iter().sum::<f32>() / n as f32;
         let gp = alpha / n as f32;
-        let (_, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
+        let (head, d_head) = self.actor.output_and_grad_mut(&mut self.actor_cache, n);
         let da = std::mem::take(&mut self.s.da);
         backward_rows(&self.s.rows(n, a), &da, gp, d_head, a);
         self.s.da = da;
+        let bc = if w > 0.0 { bc_penalty_grad(head, act, n, a, w, d_head) } else { 0.0 };
         self.actor.backward(obs, n, &mut self.actor_cache, Some(&mut self.actor_grads), None);
-        (actor_objective(alpha, mean_logp, mean_q), mean_logp)
+        (actor_objective(alpha, mean_logp, mean_q) + bc, mean_logp, bc)
     }
 
     /// Temperature step (eq. 11); returns the loss.
@@ -232,15 +246,15 @@ impl Sac {
         self.compute_targets(b);
         self.critics.set_inputs(&b.obs, &b.act, b.n);
         let critic = self.critics.fit(&self.s.y[..b.n]);
-        let (actor_loss, log_pi, alpha_loss) = if self.updates < self.cfg.actor_delay {
-            (0.0, 0.0, 0.0)
+        let (actor_loss, log_pi, bc_loss, alpha_loss) = if self.updates < self.cfg.actor_delay {
+            (0.0, 0.0, 0.0, 0.0)
         } else {
-            let (actor_loss, log_pi) = self.actor_step(&b.obs, b.n);
-            (actor_loss, log_pi, self.alpha_step(log_pi))
+            let (actor_loss, log_pi, bc) = self.actor_step(&b.obs, &b.act, b.n);
+            (actor_loss, log_pi, bc, self.alpha_step(log_pi))
         };
         self.critics.update_targets(self.cfg.tau);
         self.updates += 1;
-        SacLosses { critic, actor_loss, alpha_loss, alpha: self.alpha(), log_pi }
+        SacLosses { critic, actor_loss, alpha_loss, alpha: self.alpha(), log_pi, bc_loss }
     }
 
     /// Actions for `n` observation rows: sampled (`deterministic = false`) or `tanh μ`.
@@ -344,6 +358,7 @@ impl SacLosses {
             ("losses/alpha_loss", self.alpha_loss),
             ("losses/alpha", self.alpha),
             ("losses/log_pi", self.log_pi),
+            ("losses/bc_loss", self.bc_loss),
         ]
     }
 }

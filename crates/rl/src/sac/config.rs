@@ -33,6 +33,13 @@ pub struct SacConfig {
     /// they are (default 0). Fresh critics under an actor that starts trained (`init_actor`)
     /// then learn its values before its gradient follows them.
     pub actor_delay: u64,
+    /// Weight of a behaviour-cloning pull of the actor's mean action towards the minibatch's
+    /// stored actions, relative to the batch's mean |ŷ| (TD3+BC's 1/λ: 0.4 is their λ 2.5;
+    /// `update::bc_weight`). Keeps an actor that starts trained near what the critics have
+    /// seen. Default 0 (off, the paper's SAC).
+    pub bc: f32,
+    /// Actor steps over which `bc` falls linearly to 0; 0 keeps it constant. Default 0.
+    pub bc_decay: u64,
     /// Actor architecture (default plain `[256, 256]`; the paper's split needs the env layout).
     pub actor: ActorArch,
     /// Critic hidden widths (default `[64, 256, 256]`, paper Fig. 7).
@@ -61,6 +68,8 @@ impl Default for SacConfig {
             init_alpha: 1.0,
             target_entropy: None,
             actor_delay: 0,
+            bc: 0.0,
+            bc_decay: 0,
             actor: ActorArch::default(),
             critic_hidden: paper_critic_hidden(),
             critic_cols: None,
@@ -75,6 +84,7 @@ impl SacConfig {
     pub fn validate(&self) -> Result<(), crate::RlError> {
         self.replay.validate()?;
         crate::check_range("lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("bc", self.bc.into(), 0.0, 1e6)?;
         crate::check_range("actor_lr", self.actor_lr.unwrap_or(self.lr).into(), 0.0, 1.0)?;
         crate::check_range("gamma", self.gamma.into(), 0.0, 1.0)?;
         crate::check_range("tau", self.tau.into(), 0.0, 1.0)?;

@@ -84,14 +84,26 @@ fn critic_loss_gradient_matches_finite_differences() {
 
 #[test]
 fn actor_loss_gradient_matches_finite_differences() {
-    let (mut sac, obs, _) = small_sac();
-    sac.actor_loss_grad(&obs, N, true);
+    actor_gradient_check(0.0);
+}
+
+#[test]
+fn actor_loss_gradient_with_the_bc_pull_matches_finite_differences() {
+    actor_gradient_check(0.4);
+}
+
+fn actor_gradient_check(bc: f32) {
+    let (mut sac, obs, act) = small_sac_with(|c| SacConfig { bc, ..c });
+    // The pull's weight reads the last targets' mean |ŷ|.
+    sac.s.y[..N].copy_from_slice(&[1.0, -2.0, 3.0, 0.5, -1.5, 2.0]);
+    let (_, _, pull) = sac.actor_loss_grad(&obs, &act, N, true);
+    assert_eq!(pull > 0.0, bc > 0.0, "pull {pull}");
     let grad = sac.actor_grads.clone();
     let err = fd_error(
         &mut |i, h| {
             let p0 = sac.actor.params[i];
             sac.actor.params[i] = p0 + h;
-            let (l, _) = sac.actor_loss_grad(&obs, N, false);
+            let (l, ..) = sac.actor_loss_grad(&obs, &act, N, false);
             sac.actor.params[i] = p0;
             l
         },

@@ -31,6 +31,34 @@ pub fn alpha_loss(log_alpha: f32, mean_logp: f32, target_entropy: f32) -> (f32, 
     (j, j)
 }
 
+/// The behaviour-cloning weight after `k` actor steps: `bc·max(0, 1 − k/decay)` (constant for
+/// `decay` 0) times the batch's mean |ŷ|, so that the pull keeps its size against a `Q` of any
+/// scale (TD3+BC, Fujimoto & Gu 2021, eq. 3, normalise by the mean |Q|; their λ 2.5 is
+/// `bc` 0.4). `bc` 0: off.
+pub fn bc_weight(bc: f32, decay: u64, k: u64, mean_abs_target: f32) -> f32 {
+    let left = if decay == 0 { 1.0 } else { (1.0 - k as f32 / decay as f32).max(0.0) };
+    bc * left * mean_abs_target
+}
+
+/// Behaviour-cloning pull of the actor's mean action towards the batch's stored actions:
+/// `L = w/n Σ_i Σ_j (tanh μ_ij − a_ij)²` over `n` head rows `[μ ‖ h]` (`2A` wide). Adds
+/// `∂L/∂μ = 2w/n (tanh μ − a)(1 − tanh² μ)` into `d_head`'s μ columns; returns `L`.
+pub fn bc_penalty_grad(head: &[f32], act: &[f32], n: usize, a: usize, w: f32, d_head: &mut [f32]) -> f32 {
+    let scale = w / n as f32;
+    let mut loss = 0.0;
+    for i in 0..n {
+        let (h, t) = (&head[i * 2 * a..i * 2 * a + a], &act[i * a..(i + 1) * a]);
+        let d = &mut d_head[i * 2 * a..i * 2 * a + a];
+        for j in 0..a {
+            let y = h[j].tanh();
+            let e = y - t[j];
+            loss += e * e;
+            d[j] += 2.0 * scale * e * (1.0 - y * y);
+        }
+    }
+    loss * scale
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -49,6 +77,34 @@ mod tests {
             let y = soft_q_target(r[i], d[i], q[i], lp[i], 0.9, 0.2);
             assert!((y - want[i]).abs() < 1e-5, "{i}: {y} vs {}", want[i]);
         }
+    }
+
+    /// Python: w = 0.4 * (1 - 10/40) * 5.0 = 1.5; mu = [0.5, -1.0], a = [0.2, -0.9];
+    /// L = w * sum((tanh(mu) - a)**2) = 1.5 * (0.262117**2 + 0.138406**2) = 0.131792
+    #[test]
+    fn bc_weight_and_penalty_hand_computed() {
+        let w = bc_weight(0.4, 40, 10, 5.0);
+        assert!((w - 1.5).abs() < 1e-6, "{w}");
+        assert_eq!(bc_weight(0.4, 40, 50, 5.0), 0.0, "the pull has decayed");
+        assert_eq!(bc_weight(0.4, 0, 1_000_000, 5.0), 2.0, "decay 0: constant");
+        let (head, act) = ([0.5f32, -1.0, 7.0, 7.0], [0.2f32, -0.9]);
+        let mut d = [0.0f32, 0.0, 1.0, 1.0];
+        let l = bc_penalty_grad(&head, &act, 1, 2, w, &mut d);
+        assert!((l - 0.131_792).abs() < 1e-5, "{l}");
+        let fd = |j: usize| {
+            let mut hp = head;
+            hp[j] += 1e-3;
+            let mut hm = head;
+            hm[j] -= 1e-3;
+            let mut scratch = [0.0f32; 4];
+            (bc_penalty_grad(&hp, &act, 1, 2, w, &mut scratch)
+                - bc_penalty_grad(&hm, &act, 1, 2, w, &mut scratch))
+                / 2e-3
+        };
+        for j in 0..2 {
+            assert!((d[j] - fd(j)).abs() < 1e-3, "μ_{j}: {} vs {}", d[j], fd(j));
+        }
+        assert_eq!(d[2..], [1.0, 1.0], "the log-std columns are left as they were");
     }
 
     #[test]
