@@ -126,6 +126,32 @@ pub fn backward_row(head: &[f32], eps: &[f32], a: &[f32], g_a: &[f32], g_p: f32,
     backward_row_aux(eps, a, &std, &dls_dh, g_a, g_p, d_head);
 }
 
+/// Pull of the deterministic action `tanh μ` of `n` head rows `[μ ‖ h]` (`2A` wide) towards
+/// `target` (`[n, A]`): returns `scale · Σ (tanh μ − a*)²` and adds its gradient
+/// `2·scale·(tanh μ − a*)(1 − tanh² μ)` into `d_head`'s μ columns (the `h` columns untouched).
+/// DAgger's imitation loss and SAC's behaviour-cloning term are this with their own `scale`.
+pub fn mean_action_pull_grad(
+    head: &[f32],
+    target: &[f32],
+    n: usize,
+    a: usize,
+    scale: f32,
+    d_head: &mut [f32],
+) -> f32 {
+    let mut loss = 0.0;
+    for i in 0..n {
+        let (h, t) = (&head[i * 2 * a..i * 2 * a + a], &target[i * a..(i + 1) * a]);
+        let d = &mut d_head[i * 2 * a..i * 2 * a + a];
+        for j in 0..a {
+            let y = h[j].tanh();
+            let e = y - t[j];
+            loss += e * e;
+            d[j] += 2.0 * scale * e * (1.0 - y * y);
+        }
+    }
+    loss * scale
+}
+
 /// Deterministic action `tanh μ` of one row (evaluation).
 pub fn mean_action_row(head: &[f32], a: &mut [f32]) {
     let d = a.len();

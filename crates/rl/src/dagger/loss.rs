@@ -5,20 +5,8 @@
 /// student's deterministic action. Writes `∂L/∂head` into `d_head`:
 /// `2/(nA) (tanh μ − a*)(1 − tanh² μ)` on μ and 0 on log σ (the student acts by its mean).
 pub fn imitation_loss_grad(head: &[f32], target: &[f32], n: usize, a: usize, d_head: &mut [f32]) -> f32 {
-    let scale = 1.0 / (n * a) as f32;
-    let mut loss = 0.0;
-    for i in 0..n {
-        let (h, t) = (&head[i * 2 * a..(i + 1) * 2 * a], &target[i * a..(i + 1) * a]);
-        let d = &mut d_head[i * 2 * a..(i + 1) * 2 * a];
-        for j in 0..a {
-            let y = h[j].tanh();
-            let e = y - t[j];
-            loss += e * e;
-            d[j] = 2.0 * scale * e * (1.0 - y * y);
-            d[a + j] = 0.0;
-        }
-    }
-    loss * scale
+    d_head[..n * 2 * a].fill(0.0);
+    hexapod_nn::tanh_gaussian::mean_action_pull_grad(head, target, n, a, 1.0 / (n * a) as f32, d_head)
 }
 
 /// The teacher's share β of the executed actions after `env_steps` transitions (DAgger's

@@ -199,9 +199,7 @@ impl Sac {
         resample: bool,
     ) -> (f32, f32, f32) {
         let (a, alpha) = (self.act_dim, self.alpha());
-        let k = self.updates.saturating_sub(self.cfg.actor_delay);
-        let mean_abs_y = self.s.y[..n].iter().map(|y| y.abs()).sum::<f32>() / n as f32;
-        let w = bc_weight(self.cfg.bc, self.cfg.bc_decay, k, mean_abs_y);
+        let w = self.bc_weight(n);
         self.sample_actions(obs, n, resample);
         self.critics.set_inputs(obs, &self.s.act, n);
         // ∂L/∂a = −(1/n)·∂min Q/∂a ; ∂L/∂log π = α/n.
@@ -215,6 +213,16 @@ impl Sac {
         let bc = if w > 0.0 { bc_penalty_grad(head, act, n, a, w, d_head) } else { 0.0 };
         self.actor.backward(obs, n, &mut self.actor_cache, Some(&mut self.actor_grads), None);
         (actor_objective(alpha, mean_logp, mean_q) + bc, mean_logp, bc)
+    }
+
+    /// The behaviour-cloning weight of this actor step (0 without `bc`: no pass over the targets).
+    fn bc_weight(&self, n: usize) -> f32 {
+        if self.cfg.bc == 0.0 {
+            return 0.0;
+        }
+        let k = self.updates.saturating_sub(self.cfg.actor_delay);
+        let mean_abs_y = self.s.y[..n].iter().map(|y| y.abs()).sum::<f32>() / n as f32;
+        bc_weight(self.cfg.bc, self.cfg.bc_decay, k, mean_abs_y)
     }
 
     /// Temperature step (eq. 11); returns the loss.

@@ -44,19 +44,7 @@ pub fn bc_weight(bc: f32, decay: u64, k: u64, mean_abs_target: f32) -> f32 {
 /// `L = w/n Σ_i Σ_j (tanh μ_ij − a_ij)²` over `n` head rows `[μ ‖ h]` (`2A` wide). Adds
 /// `∂L/∂μ = 2w/n (tanh μ − a)(1 − tanh² μ)` into `d_head`'s μ columns; returns `L`.
 pub fn bc_penalty_grad(head: &[f32], act: &[f32], n: usize, a: usize, w: f32, d_head: &mut [f32]) -> f32 {
-    let scale = w / n as f32;
-    let mut loss = 0.0;
-    for i in 0..n {
-        let (h, t) = (&head[i * 2 * a..i * 2 * a + a], &act[i * a..(i + 1) * a]);
-        let d = &mut d_head[i * 2 * a..i * 2 * a + a];
-        for j in 0..a {
-            let y = h[j].tanh();
-            let e = y - t[j];
-            loss += e * e;
-            d[j] += 2.0 * scale * e * (1.0 - y * y);
-        }
-    }
-    loss * scale
+    hexapod_nn::tanh_gaussian::mean_action_pull_grad(head, act, n, a, w / n as f32, d_head)
 }
 
 #[cfg(test)]
