@@ -36,7 +36,7 @@ pub enum Learner {
     /// PPO.
     Ppo(Box<Ppo>, Box<PpoTrainer>),
     /// DAgger: the blind student, its loop, the teacher.
-    Dagger(Box<hexapod_rl::Dagger>, Box<hexapod_rl::DaggerTrainer>, Box<hexapod_rl::ExportedPolicy>),
+    Dagger(Box<hexapod_rl::Dagger>, Box<hexapod_rl::DaggerTrainer>, Box<crate::teacher::Teacher>),
 }
 
 fn actor_for(choice: ActorChoice, own: &ActorArch, layout: &ObsLayout) -> ActorArch {

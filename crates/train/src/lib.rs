@@ -16,6 +16,7 @@ pub mod kept;
 pub mod learner;
 pub mod runlog;
 pub mod sim_robot;
+pub mod teacher;
 
 pub use config::{Algo, TrainConfig};
 pub use driver::{train, RunSummary};

@@ -96,6 +96,56 @@ fn a_teacher_that_does_not_fit_is_refused_by_file_and_key() {
     let _ = std::fs::remove_dir_all(t.parent().expect("run"));
 }
 
+/// The column where `policy`'s frame holds the obstacle slice (its recorded layout).
+fn obstacle_start(policy: &ExportedPolicy) -> usize {
+    let slices = policy.meta.extra["obs_layout"]["slices"].as_array().expect("layout");
+    let s = slices.iter().find(|s| s["name"] == "obstacle").expect("obstacle slice");
+    s["range"]["start"].as_u64().expect("start") as usize
+}
+
+#[test]
+fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_window() {
+    use hexapod_rl::Policy as _;
+    use hexapod_train::teacher::{ObstacleCols, Teacher};
+    let t = teacher("c");
+    let blind = dir("near-blind");
+    train(&quick(200), &blind, false, &AtomicBool::new(false)).expect("blind sac");
+    let near = RunFiles::new(&blind).policy_last;
+    let (mut far, mut nearp) =
+        (ExportedPolicy::load(&t).expect("t"), ExportedPolicy::load(&near).expect("n"));
+    let (row, frame, a) = (nearp.meta.obs_dim, far.meta.obs_dim, far.meta.act_dim);
+    let k = obstacle_start(&far);
+    // Two rows alike but for the obstacle: a pit's rim 0.3 m ahead, then 2 m ahead.
+    let mut rows: Vec<f32> = (0..2 * row).map(|i| ((i % 17) as f32 * 0.1 - 0.8).sin() * 0.5).collect();
+    rows[k..k + 2].copy_from_slice(&[-1.0, 0.3]);
+    rows[row + k..row + k + 2].copy_from_slice(&[-1.0, 2.0]);
+    let (mut want_near, mut want_far) = (vec![0.0; a], vec![0.0; a]);
+    nearp.act_rows(&rows[..row], 1, &mut want_near);
+    far.act_rows(&rows[row..row + frame], 1, &mut want_far);
+    assert_ne!(want_near, want_far, "the two teachers must tell apart");
+    let cols = ObstacleCols { kind: k, distance: k + 1 };
+    let mut split = Teacher::split(far, nearp, cols, 0.8);
+    assert_eq!(split.row_width(), row, "the split reads the student's whole row");
+    let mut got = vec![0.0; 2 * a];
+    split.act_deterministic(&rows, 2, &mut got);
+    assert_eq!(&got[..a], &want_near[..], "the pit 0.3 m ahead: the blind teacher labels");
+    assert_eq!(&got[a..], &want_far[..], "the pit 2 m ahead: the privileged teacher labels");
+    assert_eq!(split.near_labels(), 1);
+    // The student trains with the split labels.
+    let mut cfg = student_cfg(&t);
+    cfg.dagger.near_teacher = Some(near.clone());
+    let s = train(&cfg, &dir("near-student"), false, &AtomicBool::new(false)).expect("student");
+    assert_eq!(s.env_steps, 300);
+    // The privileged teacher keeps no window: not a near teacher.
+    cfg.dagger.near_teacher = Some(t.clone());
+    let e = train(&cfg, &dir("near-windowless"), false, &AtomicBool::new(false)).expect_err("no window");
+    let msg = e.to_string();
+    assert!(msg.contains("dagger.near_teacher") && msg.contains("policy_last.safetensors"), "{msg}");
+    for d in [blind, dir("near-student"), t.parent().expect("run").to_path_buf()] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
 #[test]
 fn dagger_needs_the_blind_actor_and_a_teacher() {
     let mut cfg = quick(100);

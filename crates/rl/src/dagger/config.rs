@@ -12,6 +12,16 @@ pub struct DaggerConfig {
     /// a relative path is taken from the working directory. Default none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub teacher: Option<std::path::PathBuf>,
+    /// A blind policy file (the student's window and frame, e.g. a blind SAC run's) that labels,
+    /// and while β lasts drives, the states with an obstacle's edge within `near_m` of the
+    /// torso; `teacher` labels the rest. A teacher that sees a pit turns where no blind student
+    /// can know of it; near the obstacle this one's actions follow from what the student reads.
+    /// Default none: `teacher` labels every state.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub near_teacher: Option<std::path::PathBuf>,
+    /// With `near_teacher`: the distance from the torso to the nearest obstacle's edge (a pit's
+    /// rim, a hill's base) within which it labels \[m\] (default 0.8).
+    pub near_m: f64,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
     /// Minibatch size \[labelled states\] (default 256).
@@ -35,6 +45,8 @@ impl Default for DaggerConfig {
     fn default() -> Self {
         Self {
             teacher: None,
+            near_teacher: None,
+            near_m: 0.8,
             lr: 5e-4,
             batch_size: 256,
             buffer_size: 200_000,
@@ -49,6 +61,7 @@ impl Default for DaggerConfig {
 impl DaggerConfig {
     /// Rejects out-of-range values (named in the error).
     pub fn validate(&self) -> Result<(), crate::RlError> {
+        crate::check_range("dagger.near_m", self.near_m, 0.0, 3.0)?;
         crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
         crate::check_range("dagger.batch_size", self.batch_size as f64, 1.0, f64::MAX)?;
         crate::check_range("dagger.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
