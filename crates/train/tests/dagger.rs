@@ -136,12 +136,16 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     cfg.dagger.near_teacher = Some(near.clone());
     let s = train(&cfg, &dir("near-student"), false, &AtomicBool::new(false)).expect("student");
     assert_eq!(s.env_steps, 300);
+    cfg.dagger.near_m = 5.0;
+    let e = train(&cfg, &dir("near-far"), false, &AtomicBool::new(false)).expect_err("near_m");
+    assert!(e.to_string().contains("dagger.near_m"), "{e}");
+    cfg.dagger.near_m = 0.8;
     // The privileged teacher keeps no window: not a near teacher.
     cfg.dagger.near_teacher = Some(t.clone());
     let e = train(&cfg, &dir("near-windowless"), false, &AtomicBool::new(false)).expect_err("no window");
     let msg = e.to_string();
     assert!(msg.contains("dagger.near_teacher") && msg.contains("policy_last.safetensors"), "{msg}");
-    for d in [blind, dir("near-student"), t.parent().expect("run").to_path_buf()] {
+    for d in [blind, dir("near-student"), dir("near-far"), t.parent().expect("run").to_path_buf()] {
         let _ = std::fs::remove_dir_all(d);
     }
 }
