@@ -26,27 +26,37 @@ fn refused_as(key: &str, path: &Path, reason: String) -> TrainError {
     TrainError::Config { path: path.to_path_buf(), reason: format!("{key}: {reason}") }
 }
 
+/// Why `policy` does not map `width` observations to `env`'s actions on `env`'s frame under
+/// `obs` (`None` if it does).
+fn misfit(
+    policy: &ExportedPolicy,
+    width: usize,
+    env: &RlEnv,
+    obs: &ObsConfig,
+) -> Result<Option<String>, TrainError> {
+    let act = env.inner().act_dim();
+    if policy.meta.obs_dim != width || policy.meta.act_dim != act {
+        let (o, a) = (policy.meta.obs_dim, policy.meta.act_dim);
+        return Ok(Some(format!("it maps {o} observations to {a} actions, this run has {width} and {act}")));
+    }
+    Ok(crate::frame_check::same_frame(&policy.meta, env, obs)?.err())
+}
+
 /// Loads `path` and checks that it acts on `env`'s frame: no window, the same layout and
 /// `[env.obs]` (`obs`, this run's) as it was trained on, the same action width. Errors name the
 /// file and `dagger.teacher`.
 pub fn load_teacher(path: &Path, env: &RlEnv, obs: &ObsConfig) -> Result<ExportedPolicy, TrainError> {
     let teacher = ExportedPolicy::load(path)?;
-    let (frame, act) = (env.inner().obs_dim(), env.inner().act_dim());
     if teacher.meta.history.is_some() {
         return Err(refused(
             path,
             "the teacher keeps a window of past frames; it must read the frame alone".into(),
         ));
     }
-    if teacher.meta.obs_dim != frame || teacher.meta.act_dim != act {
-        let (o, a) = (teacher.meta.obs_dim, teacher.meta.act_dim);
-        return Err(refused(
-            path,
-            format!("it maps {o} observations to {a} actions, this env has {frame} and {act}"),
-        ));
+    match misfit(&teacher, env.inner().obs_dim(), env, obs)? {
+        Some(why) => Err(refused(path, why)),
+        None => Ok(teacher),
     }
-    crate::frame_check::same_frame(&teacher.meta, env, obs)?.map_err(|why| refused(path, why))?;
-    Ok(teacher)
 }
 
 /// Loads the blind teacher `path` and checks that it reads the student's rows: the same
@@ -64,14 +74,10 @@ pub fn load_near_teacher(
     if policy.meta.history.as_ref() != history {
         return Err(no("it keeps another window of past frames than the student's".into()));
     }
-    let (row, act) = (env.obs_dim(), env.act_dim());
-    if policy.meta.obs_dim != row || policy.meta.act_dim != act {
-        let (o, a) = (policy.meta.obs_dim, policy.meta.act_dim);
-        return Err(no(format!("it maps {o} observations to {a} actions, the student {row} to {act}")));
+    if let Some(why) = misfit(&policy, env.obs_dim(), env, obs)? {
+        return Err(no(why));
     }
-    crate::frame_check::same_frame(&policy.meta, env, obs)?.map_err(no)?;
-    let layout = env.inner().first().layout();
-    let Some(slice) = layout.get("obstacle") else {
+    let Some(slice) = env.inner().first().layout().get("obstacle") else {
         return Err(no("the split needs the frame's obstacle slice: set `env.obs.privileged`".into()));
     };
     let cols = ObstacleCols { kind: slice.range.start, distance: slice.range.start + 1 };

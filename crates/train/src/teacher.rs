@@ -32,6 +32,7 @@ struct Near {
     frames: Vec<f32>,
     far_act: Vec<f32>,
     near_act: Vec<f32>,
+    close: Vec<bool>,
     labelled: u64,
 }
 
@@ -58,6 +59,7 @@ impl Teacher {
             frames: vec![],
             far_act: vec![],
             near_act: vec![],
+            close: vec![],
             labelled: 0,
         };
         Self { far, near: Some(near) }
@@ -83,15 +85,24 @@ impl Policy for Teacher {
         for i in 0..n {
             near.frames.extend_from_slice(&obs[i * row..i * row + frame]);
         }
+        near.close.clear();
+        for i in 0..n {
+            near.close.push(near.cols.is_near(&near.frames[i * frame..(i + 1) * frame], near.near_m));
+        }
+        let closes = near.close.iter().filter(|&&c| c).count();
+        near.labelled += closes as u64;
+        // Each teacher runs only where it labels something (one env: one of the two).
         near.far_act.resize(n * a, 0.0);
         near.near_act.resize(n * a, 0.0);
-        self.far.act_rows(&near.frames, n, &mut near.far_act);
-        near.policy.act_rows(obs, n, &mut near.near_act);
-        for i in 0..n {
-            let close = near.cols.is_near(&near.frames[i * frame..(i + 1) * frame], near.near_m);
-            let src = if close { &near.near_act } else { &near.far_act };
+        if closes < n {
+            self.far.act_rows(&near.frames, n, &mut near.far_act);
+        }
+        if closes > 0 {
+            near.policy.act_rows(obs, n, &mut near.near_act);
+        }
+        for (i, &c) in near.close.iter().enumerate() {
+            let src = if c { &near.near_act } else { &near.far_act };
             out[i * a..(i + 1) * a].copy_from_slice(&src[i * a..(i + 1) * a]);
-            near.labelled += u64::from(close);
         }
     }
 }
