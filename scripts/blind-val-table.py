@@ -43,9 +43,12 @@ def cells(per_set):
 
 
 def main(args):
-    runs = labelled(args, "OUT")
-    if not runs:
+    if args[:1] in (["-h"], ["--help"]):
+        print(__doc__)
+        return
+    if not args:
         sys.exit(__doc__)
+    runs = labelled(args, "OUT")
     for sets, total in ((["a", "b"], 160), (["c"], 400)):
         if not all((p / s).is_dir() for _, p in runs for s in sets):
             continue

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Where the course pits are entered: by the pit's place in the course and the obstacle before it.
+
+    python3 scripts/course-entries.py LABEL=OUT [LABEL=OUT ...]
+
+OUT is a scripts/validate-blind.sh folder. One table per seed set present in every OUT, as in
+scripts/blind-val-table.py: a/ + b/ (seeds 10⁹ ×10 and 3·10⁹ ×30) and c/ (seed 4·10⁹ ×100). Each
+cell is "pits entered / pits met" over those episodes, from the per-obstacle `course` records of
+`hexapod eval --json` (`kind`, `pit_entries`). A pit counts once however often it is entered. The
+columns split the pits by their place (first, second, third obstacle) and the later ones by what
+came before them (a pit or a hill): a policy that enters pits after a detour, not first ones,
+shows it here."""
+import json
+import sys
+
+from blind_episodes import labelled
+
+COLUMNS = ["1st", "2nd or 3rd after a pit", "2nd or 3rd after a hill", "all"]
+
+
+def column(course, k):
+    """The COLUMNS entry the k-th obstacle of `course` counts in."""
+    if k == 0:
+        return "1st"
+    return "2nd or 3rd after a pit" if course[k - 1]["kind"] == "pit" else "2nd or 3rd after a hill"
+
+
+def tally(out, sets):
+    """{column: [entered, met]} over the mixed.json of OUT's seed sets."""
+    counts = {c: [0, 0] for c in COLUMNS}
+    for f in (out / s / "mixed.json" for s in sets):
+        try:
+            episodes = json.loads(f.read_text())["episodes"]
+            courses = [e["course"] for e in episodes]
+        except (OSError, ValueError, KeyError) as e:
+            sys.exit(f"{f}: {e}")
+        for course in courses:
+            for k, o in enumerate(course):
+                if o["kind"] != "pit":
+                    continue
+                entered = int(int(o["pit_entries"]) > 0)
+                for c in (column(course, k), "all"):
+                    counts[c][0] += entered
+                    counts[c][1] += 1
+    return counts
+
+
+def main(args):
+    if args[:1] in (["-h"], ["--help"]):
+        print(__doc__)
+        return
+    if not args:
+        sys.exit(__doc__)
+    runs = labelled(args, "OUT")
+    groups = [sets for sets in (["a", "b"], ["c"]) if all((out / s).is_dir() for _, out in runs for s in sets)]
+    if not groups:
+        sys.exit("no seed set (a/ + b/, or c/) is present in every OUT: " + " ".join(str(o) for _, o in runs))
+    for sets in groups:
+        print(f"| policy ({' + '.join(sets)}) | " + " | ".join(f"pits entered / met: {c}" for c in COLUMNS) + " |")
+        print("|---|" + "---:|" * len(COLUMNS))
+        for label, out in runs:
+            t = tally(out, sets)
+            print(f"| {label} | " + " | ".join(f"{t[c][0]} / {t[c][1]}" for c in COLUMNS) + " |")
+        print()
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
