@@ -43,6 +43,7 @@
 // one-element lists of column ranges are the branch-input API, not a typo.
 #![allow(clippy::needless_range_loop, clippy::single_range_in_vec_init)]
 
+mod actor_file;
 pub mod average;
 pub mod bench;
 pub mod checkpoint;

@@ -48,7 +48,7 @@ pub enum ActorChoice {
     Blind,
 }
 
-/// A trained actor SAC starts from (`crate::init_actor`).
+/// A trained actor SAC or the DAgger student starts from (`crate::init_actor`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitActor {
@@ -56,7 +56,8 @@ pub struct InitActor {
     /// on this run's observation layout and `[env.obs]`.
     pub policy: std::path::PathBuf,
     /// Log-std (of the pre-tanh Gaussian, per action dimension) the exploration restarts from,
-    /// in (−5, 2); none keeps the policy's own. Default none.
+    /// in (−5, 2); none keeps the policy's own. SAC only: the DAgger student acts by its mean.
+    /// Default none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub log_std: Option<f32>,
 }
@@ -103,8 +104,8 @@ pub struct TrainConfig {
     /// folder — e.g. an avoid task from a walk run; counters and replay start empty. Default none.
     pub init_from: Option<std::path::PathBuf>,
     /// Start SAC's actor from a policy file (`[init_actor]`; e.g. a DAgger student, to go on
-    /// under the reward with its own observations); critics, α and counters start fresh.
-    /// Default none.
+    /// under the reward with its own observations; critics, α and counters start fresh), or the
+    /// DAgger student (e.g. from a blind SAC policy). Default none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub init_actor: Option<InitActor>,
     /// The environment.
@@ -177,11 +178,12 @@ impl TrainConfig {
                 return Err(format!("`{key}` must be positive"));
             }
         }
-        if self.init_actor.is_some() && (self.algo != Algo::Sac || self.init_from.is_some()) {
-            return Err(
-                "`init_actor` starts SAC's actor from a policy: it needs `algo = \"sac\"` and no `init_from`"
-                    .into(),
-            );
+        if self.init_actor.is_some()
+            && (!matches!(self.algo, Algo::Sac | Algo::Dagger) || self.init_from.is_some())
+        {
+            return Err("`init_actor` starts the actor from a policy: it needs `algo = \"sac\"` or \
+                        `\"dagger\"` and no `init_from`"
+                .into());
         }
         if self.actor == ActorChoice::Blind && !matches!(self.algo, Algo::Sac | Algo::Dagger) {
             return Err("`actor = \"blind\"` needs `algo = \"sac\"` or `\"dagger\"`".into());

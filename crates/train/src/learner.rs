@@ -219,7 +219,7 @@ impl Learner {
         Ok(())
     }
 
-    /// Starts SAC's actor from `init`'s policy file (`crate::init_actor`).
+    /// Starts SAC's actor or the DAgger student from `init`'s policy file (`crate::init_actor`).
     pub fn init_actor(
         &mut self,
         init: &crate::config::InitActor,
@@ -228,9 +228,10 @@ impl Learner {
     ) -> Result<(), TrainError> {
         match self {
             Learner::Sac(a, _) => crate::init_actor::apply(a, init, env, obs),
+            Learner::Dagger(s, ..) => crate::init_actor::apply_dagger(s, init, env, obs),
             _ => Err(TrainError::Config {
                 path: init.policy.clone(),
-                reason: "init_actor.policy: only SAC starts from a policy file".into(),
+                reason: "init_actor.policy: only SAC and the DAgger student start from a policy file".into(),
             }),
         }
     }

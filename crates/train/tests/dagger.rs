@@ -1,7 +1,8 @@
 //! The teacher–student recipe in miniature: a privileged teacher (`actor = "config"` over the
 //! whole frame) trains, `algo = "dagger"` distils it into the blind actor, the student's policy
 //! reads no privileged slice and runs like a SAC blind policy; a teacher that does not fit the
-//! env is refused with its file and `dagger.teacher` named.
+//! env is refused with its file and `dagger.teacher` named; a student may start from a blind
+//! policy file (`[init_actor]`).
 
 mod common;
 
@@ -146,6 +147,42 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     let msg = e.to_string();
     assert!(msg.contains("dagger.near_teacher") && msg.contains("policy_last.safetensors"), "{msg}");
     for d in [blind, dir("near-student"), dir("near-far"), t.parent().expect("run").to_path_buf()] {
+        let _ = std::fs::remove_dir_all(d);
+    }
+}
+
+#[test]
+fn a_student_starts_from_a_blind_policy_file_and_learns_from_there() {
+    use hexapod_train::config::InitActor;
+    let t = teacher("d");
+    let blind = dir("init-blind");
+    train(&quick(200), &blind, false, &AtomicBool::new(false)).expect("blind sac");
+    let file = RunFiles::new(&blind).policy_last;
+    let src = ExportedPolicy::load(&file).expect("source");
+    let student = |cfg: &TrainConfig, tag: &str| {
+        let d = dir(tag);
+        train(cfg, &d, false, &AtomicBool::new(false)).expect(tag);
+        (ExportedPolicy::load(&RunFiles::new(&d).policy_last).expect("student"), d)
+    };
+    let mut cfg = student_cfg(&t);
+    cfg.init_actor = Some(InitActor { policy: file.clone(), log_std: None });
+    // No gradient step before learning_starts: the student is the file's actor, bit for bit.
+    cfg.dagger.learning_starts = 1000;
+    let (kept, a) = student(&cfg, "init-kept");
+    assert_eq!(kept.actor.params, src.actor.params, "the student did not start from the file");
+    cfg.dagger.learning_starts = 100;
+    let (moved, b) = student(&cfg, "init-moved");
+    assert_ne!(moved.actor.params, src.actor.params, "the student never learned from its start");
+    // The student acts by its mean: a log-std to restart from means nothing to it.
+    cfg.init_actor = Some(InitActor { policy: file.clone(), log_std: Some(-2.0) });
+    let e = train(&cfg, &dir("init-logstd"), false, &AtomicBool::new(false)).expect_err("log_std");
+    assert!(e.to_string().contains("init_actor.log_std"), "{e}");
+    // The privileged teacher's MLP over the whole frame is not the student's actor.
+    cfg.init_actor = Some(InitActor { policy: t.clone(), log_std: None });
+    let e = train(&cfg, &dir("init-mlp"), false, &AtomicBool::new(false)).expect_err("another actor");
+    let msg = e.to_string();
+    assert!(msg.contains("init_actor.policy") && msg.contains("policy_last.safetensors"), "{msg}");
+    for d in [blind, a, b, dir("init-logstd"), dir("init-mlp"), t.parent().expect("run").to_path_buf()] {
         let _ = std::fs::remove_dir_all(d);
     }
 }

@@ -81,6 +81,22 @@ impl Dagger {
         self.actor.in_dim()
     }
 
+    /// Copies `policy`'s actor into the student (e.g. a blind SAC policy, so that distillation
+    /// starts from what that policy already does); the Adam state stays fresh. The policy must be
+    /// a tanh-Gaussian actor of the student's architecture, widths and window, without
+    /// observation normalisation.
+    pub fn init_actor(&mut self, policy: &crate::export::ExportedPolicy) -> Result<(), RlError> {
+        let shape = crate::actor_file::ActorShape {
+            arch: &self.arch,
+            history: &self.history,
+            obs_dim: self.obs_dim(),
+            act_dim: self.act_dim,
+        };
+        crate::actor_file::check_fits(policy, &shape)?;
+        self.actor.params.copy_from_slice(&policy.actor.params);
+        Ok(())
+    }
+
     /// The imitation loss of `n` rows against `target` and its gradient into the student's
     /// gradient buffer, without a step (finite-difference tests).
     pub(crate) fn loss_grad(&mut self, rows: &[f32], target: &[f32], n: usize) -> f32 {

@@ -2,7 +2,7 @@
 //! copied into the actor, the critics and α start fresh.
 
 use super::Sac;
-use crate::export::{ExportedPolicy, PolicyHead};
+use crate::export::ExportedPolicy;
 use crate::RlError;
 use hexapod_nn::tanh_gaussian::raw_log_std;
 
@@ -14,28 +14,13 @@ impl Sac {
     /// that an actor whose log-std was never trained (an imitation loss fits the mean only)
     /// explores as asked.
     pub fn init_actor(&mut self, policy: &ExportedPolicy, log_std: Option<f32>) -> Result<(), RlError> {
-        let m = &policy.meta;
-        let refuse = |why: String| Err(RlError::Config(why));
-        if m.head != PolicyHead::TanhGaussian || m.obs_norm {
-            return refuse(format!(
-                "a `{}` policy ({:?} head{}): SAC's actor is tanh-Gaussian without obs_norm",
-                m.algo,
-                m.head,
-                if m.obs_norm { ", obs_norm" } else { "" }
-            ));
-        }
-        if m.obs_dim != self.obs_dim() || m.act_dim != self.act_dim() {
-            return refuse(format!(
-                "it maps {} observations to {} actions, this agent {} to {}",
-                m.obs_dim,
-                m.act_dim,
-                self.obs_dim(),
-                self.act_dim()
-            ));
-        }
-        if m.actor != self.cfg.actor || m.history != self.cfg.history {
-            return refuse("its actor architecture or window is not this run's".into());
-        }
+        let shape = crate::actor_file::ActorShape {
+            arch: &self.cfg.actor,
+            history: &self.cfg.history,
+            obs_dim: self.obs_dim(),
+            act_dim: self.act_dim(),
+        };
+        crate::actor_file::check_fits(policy, &shape)?;
         self.actor.params.copy_from_slice(&policy.actor.params);
         if let Some(ls) = log_std {
             let h = raw_log_std(ls).ok_or_else(|| {
