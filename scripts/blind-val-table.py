@@ -12,7 +12,7 @@ counts of good episodes. Selection rule of docs/blind.md: fewest entries and fal
 import json
 import sys
 
-from blind_episodes import clean, labelled, straight
+from blind_episodes import clean, seed_sets, straight, validation_runs
 
 TASKS = ["walk", "avoid-pit", "avoid-slope", "mixed"]
 HEAD = ("| policy | walk straight | pit clean | pit entries | hill clean | course clean | course entries "
@@ -43,15 +43,10 @@ def cells(per_set):
 
 
 def main(args):
-    if args[:1] in (["-h"], ["--help"]):
-        print(__doc__)
+    runs = validation_runs(args, __doc__)
+    if runs is None:
         return
-    if not args:
-        sys.exit(__doc__)
-    runs = labelled(args, "OUT")
-    for sets, total in ((["a", "b"], 160), (["c"], 400)):
-        if not all((p / s).is_dir() for _, p in runs for s in sets):
-            continue
+    for sets, total in seed_sets(runs):
         rows = ["| " + " | ".join([label] + cells([counts(p / s) for s in sets])) + " |" for label, p in runs]
         print(HEAD.replace("sum of clean", f"sum of clean (of {total})"))
         print("|---|" + "---:|" * 8)

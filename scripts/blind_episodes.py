@@ -23,3 +23,22 @@ def labelled(args, what="DIR"):
             sys.exit(f"argument {a!r}: want LABEL={what}")
         runs.append((label, pathlib.Path(path)))
     return runs
+
+
+SEED_SETS = ((["a", "b"], 160), (["c"], 400))
+
+
+def validation_runs(args, doc):
+    """[(label, OUT)] of scripts/validate-blind.sh folders from the arguments; None after printing
+    `doc` for -h/--help; exits with `doc` when there are none."""
+    if args[:1] in (["-h"], ["--help"]):
+        print(doc)
+        return None
+    if not args:
+        sys.exit(doc)
+    return labelled(args, "OUT")
+
+
+def seed_sets(runs):
+    """[(sets, episodes per task)] of the validation seed sets (a/ + b/, c/) present in every OUT."""
+    return [(sets, n) for sets, n in SEED_SETS if all((out / s).is_dir() for _, out in runs for s in sets)]

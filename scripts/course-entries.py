@@ -13,7 +13,7 @@ shows it here."""
 import json
 import sys
 
-from blind_episodes import labelled
+from blind_episodes import seed_sets, validation_runs
 
 COLUMNS = ["1st", "2nd or 3rd after a pit", "2nd or 3rd after a hill", "all"]
 
@@ -46,16 +46,13 @@ def tally(out, sets):
 
 
 def main(args):
-    if args[:1] in (["-h"], ["--help"]):
-        print(__doc__)
+    runs = validation_runs(args, __doc__)
+    if runs is None:
         return
-    if not args:
-        sys.exit(__doc__)
-    runs = labelled(args, "OUT")
-    groups = [sets for sets in (["a", "b"], ["c"]) if all((out / s).is_dir() for _, out in runs for s in sets)]
+    groups = seed_sets(runs)
     if not groups:
         sys.exit("no seed set (a/ + b/, or c/) is present in every OUT: " + " ".join(str(o) for _, o in runs))
-    for sets in groups:
+    for sets, _ in groups:
         print(f"| policy ({' + '.join(sets)}) | " + " | ".join(f"pits entered / met: {c}" for c in COLUMNS) + " |")
         print("|---|" + "---:|" * len(COLUMNS))
         for label, out in runs:

@@ -14,10 +14,15 @@ pub(crate) struct ActorShape<'a> {
     pub act_dim: usize,
 }
 
-/// Refuses, saying what differs, a policy that is not a tanh-Gaussian actor without observation
-/// normalisation (neither agent keeps one) of `shape`'s architecture, window and widths: its
-/// weights would mean something else in this actor.
-pub(crate) fn check_fits(policy: &ExportedPolicy, shape: &ActorShape<'_>) -> Result<(), RlError> {
+/// Copies `policy`'s actor weights into `params` (the agent's actor, of `shape`). Refuses, saying
+/// what differs, a policy that is not a tanh-Gaussian actor without observation normalisation
+/// (neither agent keeps one) of `shape`'s architecture, window and widths: its weights would
+/// mean something else in this actor.
+pub(crate) fn copy_actor(
+    policy: &ExportedPolicy,
+    shape: &ActorShape<'_>,
+    params: &mut [f32],
+) -> Result<(), RlError> {
     let m = &policy.meta;
     let refuse = |why: String| Err(RlError::Config(why));
     if m.head != PolicyHead::TanhGaussian || m.obs_norm {
@@ -37,5 +42,6 @@ pub(crate) fn check_fits(policy: &ExportedPolicy, shape: &ActorShape<'_>) -> Res
     if m.actor != *shape.arch || m.history != *shape.history {
         return refuse("its actor architecture or window is not this run's".into());
     }
+    params.copy_from_slice(&policy.actor.params);
     Ok(())
 }

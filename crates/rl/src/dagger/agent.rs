@@ -92,8 +92,7 @@ impl Dagger {
             obs_dim: self.obs_dim(),
             act_dim: self.act_dim,
         };
-        crate::actor_file::check_fits(policy, &shape)?;
-        self.actor.params.copy_from_slice(&policy.actor.params);
+        crate::actor_file::copy_actor(policy, &shape, &mut self.actor.params)?;
         Ok(())
     }
 

@@ -20,8 +20,7 @@ impl Sac {
             obs_dim: self.obs_dim(),
             act_dim: self.act_dim(),
         };
-        crate::actor_file::check_fits(policy, &shape)?;
-        self.actor.params.copy_from_slice(&policy.actor.params);
+        crate::actor_file::copy_actor(policy, &shape, &mut self.actor.params)?;
         if let Some(ls) = log_std {
             let h = raw_log_std(ls).ok_or_else(|| {
                 RlError::Config(format!("`log_std` = {ls} outside the head's open range (−5, 2)"))
