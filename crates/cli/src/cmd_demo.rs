@@ -97,6 +97,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             trace: None,
             out_dir: None,
             perturb: Default::default(),
+            handover: None,
         };
         let blind_dir = d.policies.join(BLIND);
         if cmd_eval::policy_file(&blind_dir).is_ok() {

@@ -15,6 +15,7 @@ use hexapod_rl::export::ExportedPolicy;
 use hexapod_train::evaluate::{
     evaluate_observed, Controller, PolicyController, PriorController, TripodController,
 };
+use hexapod_train::handover::HandoverController;
 
 use crate::fsutil::write_atomic;
 
@@ -42,6 +43,9 @@ pub struct EvalArgs {
     pub out_dir: Option<PathBuf>,
     /// Domain randomisation of the evaluation episodes (`--perturb`; off by default).
     pub perturb: RandomizeConfig,
+    /// With `--controller handover`: the policy that drives near an obstacle, and within how
+    /// many metres of its edge \[m\].
+    pub handover: Option<(PathBuf, f32)>,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -98,6 +102,8 @@ pub struct ControllerArgs {
     pub policy: Option<PathBuf>,
     /// Domain randomisation of the episodes (off by default).
     pub perturb: RandomizeConfig,
+    /// For `handover`: the near policy and the distance to an obstacle's edge it drives within.
+    pub handover: Option<(PathBuf, f32)>,
 }
 
 /// Build the env config and controller named by `c` for `task` and hand them to `f`; returns
@@ -131,19 +137,13 @@ pub fn with_controller<T>(
             let out = f(&cfg, &mut PriorController { name: "reflex".into() })?;
             Ok((out, Some(format!("reflex on the {preset} gait"))))
         }
+        "handover" => with_handover(c, task, f),
         "policy" => {
             let dir =
                 c.policy.as_deref().context("--policy is required unless --controller tripod or reflex")?;
             let path = policy_file(dir)?;
             let mut policy = ExportedPolicy::load(&path)?;
-            let trained = env_config_of(&policy, &path)?;
-            let randomize = c.perturb.clone();
-            // On another task than its own, the policy meets that task's map and episode length.
-            let cfg = if trained.task == task {
-                EnvConfig { randomize, ..trained }
-            } else {
-                EnvConfig { task, terrain: None, episode_seconds: None, randomize, ..trained }
-            };
+            let cfg = policy_env_config(&policy, &path, task, c)?;
             // A memory (history-window) actor is another kind of controller than the memoryless
             // per-task ones: its own name keeps the two apart in reports and figures.
             let name = match policy.meta.history {
@@ -153,8 +153,45 @@ pub fn with_controller<T>(
             let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
             Ok((out, Some(dir.display().to_string())))
         }
-        other => bail!("unknown --controller `{other}` (policy, tripod or reflex)"),
+        other => bail!("unknown --controller `{other}` (policy, tripod, reflex or handover)"),
     }
+}
+
+/// The env a policy trained as in `path` meets on `task`: on another task than its own, that
+/// task's map and episode length.
+fn policy_env_config(
+    policy: &ExportedPolicy,
+    path: &Path,
+    task: TaskKind,
+    c: &ControllerArgs,
+) -> Result<EnvConfig> {
+    let trained = env_config_of(policy, path)?;
+    let randomize = c.perturb.clone();
+    Ok(if trained.task == task {
+        EnvConfig { randomize, ..trained }
+    } else {
+        EnvConfig { task, terrain: None, episode_seconds: None, randomize, ..trained }
+    })
+}
+
+/// `--controller handover`: `--policy` drives, `--handover-to` within `--handover-m` of an
+/// obstacle's edge (the simulator's distance: a diagnostic, not a blind controller).
+fn with_handover<T>(
+    c: &ControllerArgs,
+    task: TaskKind,
+    f: impl FnOnce(&EnvConfig, &mut dyn Controller) -> Result<T>,
+) -> Result<(T, Option<String>)> {
+    let dir = c.policy.as_deref().context("--controller handover needs --policy (the far policy)")?;
+    let (near_dir, near_m) = c.handover.as_ref().context("--controller handover needs --handover-to")?;
+    let (path, near_path) = (policy_file(dir)?, policy_file(near_dir)?);
+    let far = ExportedPolicy::load(&path)?;
+    let near = ExportedPolicy::load(&near_path)?;
+    let cfg = policy_env_config(&far, &path, task, c)?;
+    let mut ctrl = HandoverController::new(far, near, *near_m)
+        .map_err(|why| anyhow::anyhow!("--handover-to `{}`: {why}", near_path.display()))?;
+    let out = f(&cfg, &mut ctrl)?;
+    let label = format!("{} → {} within {near_m} m", dir.display(), near_dir.display());
+    Ok((out, Some(label)))
 }
 
 /// The task named `name`.
@@ -175,6 +212,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         preset: a.preset.clone(),
         policy: a.policy.clone(),
         perturb: a.perturb.clone(),
+        handover: a.handover.clone(),
     };
     let mut bodies: Option<BodyFrames> = None;
     let record = a.out_dir.is_some();

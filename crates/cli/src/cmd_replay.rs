@@ -123,6 +123,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             preset: None,
             policy: Some(p.clone()),
             perturb: Default::default(),
+            handover: None,
         })
         .collect();
     for c in &a.controllers {
@@ -134,6 +135,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             preset: a.preset.clone(),
             policy: None,
             perturb: Default::default(),
+            handover: None,
         });
     }
     if specs.is_empty() && a.eval_dirs.is_empty() {

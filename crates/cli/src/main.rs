@@ -18,6 +18,7 @@ mod cmd_report;
 mod cmd_robustness;
 mod cmd_terrain;
 mod cmd_train;
+mod eval_cli;
 mod fsutil;
 mod overrides;
 
@@ -93,39 +94,7 @@ enum Command {
         sets: Vec<String>,
     },
     /// Evaluate a policy (or the tripod gait) on held-out terrains.
-    Eval {
-        /// Policy folder (policies/<task>/ or a run folder) or policy file.
-        #[arg(long)]
-        policy: Option<PathBuf>,
-        /// walk, avoid-pit, avoid-slope or mixed.
-        #[arg(long, default_value = "walk")]
-        task: String,
-        /// policy, tripod (open-loop gait) or reflex (scripted pit reflex).
-        #[arg(long, default_value = "policy")]
-        controller: String,
-        /// Gait preset (stock, fast, short or brisk) for --controller tripod (default fast) or
-        /// reflex (default brisk).
-        #[arg(long)]
-        preset: Option<String>,
-        /// Number of episodes.
-        #[arg(long, default_value_t = 20)]
-        episodes: usize,
-        /// Seed of the evaluation terrains.
-        #[arg(long, default_value_t = 2_000_000_000)]
-        seed: u64,
-        /// Write the eval JSON here (it is also printed).
-        #[arg(long)]
-        json: Option<PathBuf>,
-        /// Write per-step traces (CSV) here; episode k > 0 gets a `_k` suffix.
-        #[arg(long)]
-        trace: Option<PathBuf>,
-        /// Write a complete eval folder (eval.json, traces, terrain, obstacle) for `hexapod report`.
-        #[arg(long)]
-        out_dir: Option<PathBuf>,
-        /// Domain randomisation: `deploy`, or KEY=VALUE of [env.randomize] (repeatable).
-        #[arg(long = "perturb", value_name = "NAME|KEY=VALUE")]
-        perturb: Vec<String>,
-    },
+    Eval(eval_cli::EvalCli),
     /// Success and walk metrics under each perturbation group at several magnitudes (JSON).
     Robustness {
         /// Policy folder or file (omit with --controller tripod).
@@ -267,21 +236,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Train { config, out, resume, sets } => {
             cmd_train::run(cmd_train::TrainArgs { config, out, resume, sets }).map(|_| ())
         }
-        Command::Eval { policy, task, controller, preset, episodes, seed, json, trace, out_dir, perturb } => {
-            let perturb = cmd_robustness::perturbation(&perturb)?;
-            let args = cmd_eval::EvalArgs {
-                policy,
-                task,
-                controller,
-                preset,
-                episodes,
-                seed,
-                json,
-                trace,
-                out_dir,
-                perturb,
-            };
-            let v = cmd_eval::run(args)?;
+        Command::Eval(e) => {
+            let v = cmd_eval::run(e.into_args()?)?;
             print_json(&v["summary"])
         }
         Command::Robustness { policy, controller, task, episodes, seed, magnitudes, out, .. } => {
@@ -296,6 +252,7 @@ fn run(cli: Cli) -> Result<()> {
                 trace: None,
                 out_dir: None,
                 perturb: Default::default(),
+                handover: None,
             };
             print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }

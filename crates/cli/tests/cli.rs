@@ -199,3 +199,39 @@ fn the_training_bench_takes_the_train_commands_overrides() {
     assert_eq!(v["task"], "walk");
     assert_clean_error(&hexapod(&[&base[..], &["--set", "learner_threadz=2"]].concat()), "learner_threadz");
 }
+
+/// `--controller handover` of a policy to itself walks as that policy does and says what it
+/// is; a missing `--handover-to` and a near policy over other rows are clean errors.
+#[test]
+fn handover_eval_names_itself_and_refuses_what_it_cannot_switch() {
+    let policies = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../policies");
+    let (blind, walk) = (policies.join("blind"), policies.join("walk"));
+    let (blind, walk) = (blind.to_str().unwrap_or_default(), walk.to_str().unwrap_or_default());
+    let d = tmp("handover");
+    std::fs::create_dir_all(&d).expect("dir");
+    let run = |extra: &[&str], name: &str| {
+        let json = d.join(name);
+        let mut args =
+            vec!["eval", "--task", "avoid-pit", "--episodes", "1", "--seed", "5", "--policy", blind];
+        args.extend(extra);
+        args.extend(["--json", json.to_str().unwrap_or_default()]);
+        let out = hexapod(&args);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+        v
+    };
+    let plain = run(&[], "plain.json");
+    let handover = run(&["--controller", "handover", "--handover-to", blind], "handover.json");
+    assert_eq!(plain["episodes"], handover["episodes"]);
+    assert!(
+        handover["policy"].as_str().unwrap_or_default().contains("within 0.8 m"),
+        "{}",
+        handover["policy"]
+    );
+    let no_near = ["eval", "--controller", "handover", "--policy", blind, "--episodes", "1"];
+    assert_clean_error(&hexapod(&no_near), "--handover-to");
+    let other_rows = ["eval", "--controller", "handover", "--policy", blind, "--handover-to", walk];
+    assert_clean_error(&hexapod(&other_rows), "other rows");
+    let _ = std::fs::remove_dir_all(&d);
+}

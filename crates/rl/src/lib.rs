@@ -68,7 +68,7 @@ pub mod td3;
 
 pub use bench::{bench_learner, compare_elementwise, compare_kernels, LearnerBench};
 pub use checkpoint::{Checkpoint, CheckpointError};
-pub use dagger::{Dagger, DaggerConfig, DaggerLosses, DaggerTrainer};
+pub use dagger::{Dagger, DaggerConfig, DaggerLosses, DaggerTrainer, Labeller};
 pub use env::{StepBatch, VecEnv};
 pub use export::{export_policy, ExportedPolicy, PolicyHead, PolicyMeta};
 pub use history::{FrameStack, HistoryConfig, HistoryPolicy};

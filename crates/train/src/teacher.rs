@@ -4,7 +4,7 @@
 //! blind teacher's actions follow from the student's own observations, so there the student is
 //! taught what it can learn, and the privileged teacher's straight walk everywhere else.
 
-use hexapod_rl::{ExportedPolicy, Policy};
+use hexapod_rl::{ExportedPolicy, Labeller, Policy};
 
 /// Where the obstacle slice's kind and edge distance sit in a frame (`crate::privileged`'s
 /// `obstacle`: kind −1 pit / +1 hill / 0 none, then the distance to its edge in metres).
@@ -104,6 +104,12 @@ impl Policy for Teacher {
             let src = if c { &near.near_act } else { &near.far_act };
             out[i * a..(i + 1) * a].copy_from_slice(&src[i * a..(i + 1) * a]);
         }
+    }
+}
+
+impl Labeller for Teacher {
+    fn labelled_near(&self, i: usize) -> bool {
+        self.near.as_ref().is_some_and(|n| n.close.get(i).copied().unwrap_or(false))
     }
 }
 

@@ -132,11 +132,29 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     assert_eq!(&got[..a], &want_near[..], "the pit 0.3 m ahead: the blind teacher labels");
     assert_eq!(&got[a..], &want_far[..], "the pit 2 m ahead: the privileged teacher labels");
     assert_eq!(split.near_labels(), 1);
-    // The student trains with the split labels.
+    use hexapod_rl::Labeller as _;
+    assert!(split.labelled_near(0) && !split.labelled_near(1), "each row says who labelled it");
+    // The student trains with the split labels, the near rows' loss logged apart.
     let mut cfg = student_cfg(&t);
     cfg.dagger.near_teacher = Some(near.clone());
-    let s = train(&cfg, &dir("near-student"), false, &AtomicBool::new(false)).expect("student");
+    let (sd, wd) = (dir("near-student"), dir("near-weighted"));
+    let s = train(&cfg, &sd, false, &AtomicBool::new(false)).expect("student");
     assert_eq!(s.env_steps, 300);
+    let scalars = std::fs::read_to_string(sd.join("scalars.csv")).expect("scalars");
+    let last = |tag: &str| -> f64 {
+        let line = scalars.lines().rfind(|l| l.contains(tag)).expect(tag);
+        line.rsplit(',').next().and_then(|v| v.parse().ok()).expect("value")
+    };
+    let (near_part, far_part) = (last("losses/near_part"), last("losses/far_part"));
+    assert!((near_part + far_part - last("losses/imitation_loss")).abs() < 1e-5);
+    assert!(last("losses/near_share") > 0.0, "the run's states by the obstacle are labelled near");
+    // Weighing the near rows more trains another student from the same labels.
+    cfg.dagger.near_weight = 4.0;
+    let w = train(&cfg, &wd, false, &AtomicBool::new(false)).expect("weighted");
+    let (p1, p4) = (RunFiles::new(&sd).policy_last, RunFiles::new(&wd).policy_last);
+    assert_ne!(std::fs::read(p1).expect("p1"), std::fs::read(p4).expect("p4"), "near_weight must act");
+    assert_eq!(w.env_steps, 300);
+    cfg.dagger.near_weight = 1.0;
     cfg.dagger.near_m = 5.0;
     let e = train(&cfg, &dir("near-far"), false, &AtomicBool::new(false)).expect_err("near_m");
     assert!(e.to_string().contains("dagger.near_m"), "{e}");
@@ -146,7 +164,7 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     let e = train(&cfg, &dir("near-windowless"), false, &AtomicBool::new(false)).expect_err("no window");
     let msg = e.to_string();
     assert!(msg.contains("dagger.near_teacher") && msg.contains("policy_last.safetensors"), "{msg}");
-    for d in [blind, dir("near-student"), dir("near-far"), t.parent().expect("run").to_path_buf()] {
+    for d in [blind, sd, wd, dir("near-far"), t.parent().expect("run").to_path_buf()] {
         let _ = std::fs::remove_dir_all(d);
     }
 }

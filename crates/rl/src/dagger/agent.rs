@@ -2,7 +2,7 @@
 //! tool that runs a SAC policy runs it) fitted to the teacher's actions by Adam.
 
 use super::config::DaggerConfig;
-use super::loss::imitation_loss_grad;
+use super::loss::weighted_imitation_loss_grad;
 use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
 use crate::history::HistoryConfig;
 use crate::nets::ActorArch;
@@ -16,8 +16,16 @@ use rand_chacha::ChaCha8Rng;
 /// Metrics of one student update.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct DaggerLosses {
-    /// Imitation loss of the minibatch ([`imitation_loss_grad`]).
+    /// Imitation loss of the minibatch, every row weighted alike
+    /// ([`super::loss::imitation_loss_grad`]): `near_part + far_part`.
     pub imitation_loss: f32,
+    /// The near teacher's rows' share of that loss, `Σ_near err_i / n`: divided by
+    /// `near_share` it is their mean error (0 without a near teacher).
+    pub near_part: f32,
+    /// The other rows' share of it, `Σ_far err_i / n`.
+    pub far_part: f32,
+    /// Share of the minibatch's rows that the near teacher labelled.
+    pub near_share: f32,
     /// The teacher's share β of the executed actions when the step ran.
     pub teacher_share: f32,
 }
@@ -39,6 +47,7 @@ pub struct Dagger {
     cache: NetCache,
     act_cache: NetCache,
     pub(crate) grads: Vec<f32>,
+    row_err: Vec<f32>,
     threads: Threads,
 }
 
@@ -61,6 +70,7 @@ impl Dagger {
             cache: actor.cache(cfg.batch_size),
             act_cache: actor.cache(1),
             grads: vec![0.0; actor.num_params()],
+            row_err: vec![],
             rng,
             arch,
             history,
@@ -96,25 +106,34 @@ impl Dagger {
         Ok(())
     }
 
-    /// The imitation loss of `n` rows against `target` and its gradient into the student's
-    /// gradient buffer, without a step (finite-difference tests).
-    pub(crate) fn loss_grad(&mut self, rows: &[f32], target: &[f32], n: usize) -> f32 {
+    /// The imitation loss of the rows against `target`, weighted by `weights` (one per row),
+    /// and its gradient into the student's gradient buffer, without a step (finite-difference
+    /// tests).
+    pub(crate) fn loss_grad(&mut self, rows: &[f32], target: &[f32], weights: &[f32]) -> f32 {
+        let n = weights.len();
         if self.cache.batch() < n {
             self.cache = self.actor.cache(n);
         }
+        self.row_err.resize(n, 0.0);
         self.actor.forward(rows, n, &mut self.cache);
         let (head, d_head) = self.actor.output_and_grad_mut(&mut self.cache, n);
-        let loss = imitation_loss_grad(head, target, n, self.act_dim, d_head);
+        let loss =
+            weighted_imitation_loss_grad(head, target, weights, self.act_dim, d_head, &mut self.row_err);
         self.actor.backward(rows, n, &mut self.cache, Some(&mut self.grads), None);
         loss
     }
 
-    /// One Adam step on the imitation loss of `n` rows against the teacher's actions `target`;
-    /// returns the loss before the step.
-    pub fn update(&mut self, rows: &[f32], target: &[f32], n: usize) -> f32 {
+    /// Each row's error `Σ_j (tanh μ_ij − a*_ij)² / A` in the last update, before its step.
+    pub fn row_errors(&self) -> &[f32] {
+        &self.row_err
+    }
+
+    /// One Adam step on the imitation loss of the rows against the teacher's actions `target`,
+    /// each row weighted by its entry of `weights`; returns the weighted loss before the step.
+    pub fn update(&mut self, rows: &[f32], target: &[f32], weights: &[f32]) -> f32 {
         let threads = std::mem::replace(&mut self.threads, Threads::single());
         let loss = threads.install(|| {
-            let loss = self.loss_grad(rows, target, n);
+            let loss = self.loss_grad(rows, target, weights);
             self.actor_opt.step(&mut self.actor.params, &self.grads);
             loss
         });

@@ -22,6 +22,11 @@ pub struct DaggerConfig {
     /// With `near_teacher`: the distance from the torso to the nearest obstacle's edge (a pit's
     /// rim, a hill's base) within which it labels \[m\] (default 0.8).
     pub near_m: f64,
+    /// With `near_teacher`: the weight of the rows it labelled in the imitation loss, the
+    /// other rows' being 1 (default 1: every row alike). Above 1 the student fits the near
+    /// labels more closely at the far labels' cost (`losses/near_part` and `far_part` log the
+    /// two parts of the unweighted loss, `losses/near_share` the near rows' share of a batch).
+    pub near_weight: f32,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
     /// Minibatch size \[labelled states\] (default 256).
@@ -47,6 +52,7 @@ impl Default for DaggerConfig {
             teacher: None,
             near_teacher: None,
             near_m: 0.8,
+            near_weight: 1.0,
             lr: 5e-4,
             batch_size: 256,
             buffer_size: 200_000,
@@ -62,6 +68,7 @@ impl DaggerConfig {
     /// Rejects out-of-range values (named in the error).
     pub fn validate(&self) -> Result<(), crate::RlError> {
         crate::check_range("dagger.near_m", self.near_m, 0.0, 3.0)?;
+        crate::check_range("dagger.near_weight", self.near_weight.into(), 0.0, 100.0)?;
         crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
         crate::check_range("dagger.batch_size", self.batch_size as f64, 1.0, f64::MAX)?;
         crate::check_range("dagger.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;

@@ -18,7 +18,7 @@ mod trainer;
 
 pub use agent::{Dagger, DaggerLosses};
 pub use config::DaggerConfig;
-pub use trainer::DaggerTrainer;
+pub use trainer::{DaggerTrainer, Labeller};
 
 #[cfg(test)]
 mod tests;

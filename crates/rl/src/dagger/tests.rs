@@ -1,8 +1,8 @@
 use std::ops::ControlFlow;
 
 use super::aggregate::Aggregate;
-use super::loss::{imitation_loss_grad, teacher_share};
-use super::{Dagger, DaggerConfig, DaggerTrainer};
+use super::loss::{imitation_loss_grad, teacher_share, weighted_imitation_loss_grad};
+use super::{Dagger, DaggerConfig, DaggerTrainer, Labeller};
 use crate::env::VecEnv;
 use crate::nets::ActorArch;
 use crate::offpolicy::Policy;
@@ -21,6 +21,8 @@ impl Policy for Teacher {
         }
     }
 }
+
+impl Labeller for Teacher {}
 
 fn cfg() -> DaggerConfig {
     DaggerConfig {
@@ -97,6 +99,38 @@ fn imitation_loss_hand_computed() {
     assert!((g[0] + 0.5).abs() < 1e-6 && (g[2] - 0.4 * 0.96).abs() < 1e-5, "{g:?}");
 }
 
+/// Unit weights give the unweighted loss and gradient; the hand example with weights 1 and 3
+/// gives (0.25 + 3 · 0.16) / 4, and each row's own error whatever its weight.
+#[test]
+fn weighted_imitation_loss_against_the_unweighted_and_by_hand() {
+    let (n, a) = (3, 2);
+    let mut rng = ChaCha8Rng::seed_from_u64(4);
+    let head: Vec<f32> = (0..n * 2 * a).map(|_| rng.gen_range(-1.5..1.5)).collect();
+    let target: Vec<f32> = (0..n * a).map(|_| rng.gen_range(-1.0..1.0)).collect();
+    let (mut g, mut gw, mut err) = (vec![0.0; head.len()], vec![0.0; head.len()], vec![0.0; n]);
+    let l = imitation_loss_grad(&head, &target, n, a, &mut g);
+    let lw = weighted_imitation_loss_grad(&head, &target, &[1.0; 3], a, &mut gw, &mut err);
+    assert!((l - lw).abs() < 1e-6, "{l} vs {lw}");
+    assert!(g.iter().zip(&gw).all(|(x, y)| (x - y).abs() < 1e-6), "{g:?} vs {gw:?}");
+    assert!((err.iter().sum::<f32>() / n as f32 - l).abs() < 1e-6);
+    let head = [0.0, 0.0, 0.2f32.atanh(), 0.0];
+    let (mut g, mut err) = ([0.0; 4], [0.0; 2]);
+    let l = weighted_imitation_loss_grad(&head, &[0.5, -0.2], &[1.0, 3.0], 1, &mut g, &mut err);
+    assert!((l - 0.1825).abs() < 1e-6, "{l}");
+    assert!((err[0] - 0.25).abs() < 1e-6 && (err[1] - 0.16).abs() < 1e-6, "{err:?}");
+    // ∂/∂μ₀ = 2 · (1/4) · (0 − 0.5) · 1; ∂/∂μ₁ = 2 · (3/4) · 0.4 · 0.96.
+    assert!((g[0] + 0.25).abs() < 1e-6 && (g[2] - 0.576).abs() < 1e-5, "{g:?}");
+    let l0 = weighted_imitation_loss_grad(&head, &[0.5, -0.2], &[0.0, 0.0], 1, &mut g, &mut err);
+    assert!(l0 == 0.0 && g.iter().all(|&v| v == 0.0) && (err[0] - 0.25).abs() < 1e-6);
+}
+
+#[test]
+fn the_loss_splits_into_near_and_far_rows() {
+    let p = super::trainer::parts(&[0.1, 0.4, 0.2, 0.3], &[true, false, false, true], 0.5);
+    assert!((p.near_part - 0.1).abs() < 1e-6 && (p.far_part - 0.15).abs() < 1e-6, "{p:?}");
+    assert!((p.imitation_loss - 0.25).abs() < 1e-6 && p.near_share == 0.5 && p.teacher_share == 0.5);
+}
+
 #[test]
 fn teacher_share_falls_linearly_after_learning_starts() {
     assert_eq!(teacher_share(0, 10, 100), 1.0);
@@ -113,14 +147,16 @@ fn student_gradient_matches_finite_difference() {
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let rows: Vec<f32> = (0..4 * 3).map(|_| rng.gen_range(-1.0..1.0)).collect();
     let target: Vec<f32> = (0..4).map(|_| rng.gen_range(-0.9..0.9)).collect();
-    s.loss_grad(&rows, &target, 4);
+    // Unequal weights, one of them 0: the gradient is the weighted loss's.
+    let w = [1.0, 3.0, 0.0, 0.5];
+    s.loss_grad(&rows, &target, &w);
     let g = s.grads.clone();
     for k in (0..s.actor.params.len()).step_by(97) {
         let p = s.actor.params[k];
         s.actor.params[k] = p + 1e-2;
-        let lp = s.loss_grad(&rows, &target, 4);
+        let lp = s.loss_grad(&rows, &target, &w);
         s.actor.params[k] = p - 1e-2;
-        let lm = s.loss_grad(&rows, &target, 4);
+        let lm = s.loss_grad(&rows, &target, &w);
         s.actor.params[k] = p;
         let fd = (lp - lm) / 2e-2;
         assert!((fd - g[k]).abs() < 2e-3 * (1.0 + g[k].abs()), "param {k}: {fd} vs {}", g[k]);
@@ -147,13 +183,17 @@ fn same_seed_same_student() {
 fn the_aggregate_overwrites_its_oldest_state() {
     let mut g = Aggregate::new(2, 1, 1);
     for v in [1.0, 2.0, 3.0] {
-        g.push(&[v], &[-v]);
+        g.push(&[v], &[-v], v == 3.0);
     }
     assert_eq!(g.len, 2);
-    let (mut rows, mut labels) = (vec![], vec![]);
-    g.sample(64, &mut ChaCha8Rng::seed_from_u64(0), &mut rows, &mut labels);
-    assert!(rows.contains(&3.0) && rows.contains(&2.0) && !rows.contains(&1.0));
-    assert!(rows.iter().zip(&labels).all(|(r, l)| *r == -*l));
+    let mut b = super::aggregate::Batch::default();
+    g.sample(64, &mut ChaCha8Rng::seed_from_u64(0), &mut b);
+    assert!(b.rows.contains(&3.0) && b.rows.contains(&2.0) && !b.rows.contains(&1.0));
+    assert!(b.rows.iter().zip(&b.labels).all(|(r, l)| *r == -*l));
+    assert!(
+        b.rows.iter().zip(&b.near).all(|(r, near)| *near == (*r == 3.0)),
+        "the flag travels with its row"
+    );
 }
 
 #[test]

@@ -9,12 +9,22 @@ use std::ops::ControlFlow;
 use rand::Rng;
 
 use super::agent::{Dagger, DaggerLosses};
-use super::aggregate::Aggregate;
+use super::aggregate::{Aggregate, Batch};
 use super::config::DaggerConfig;
 use super::loss::teacher_share;
 use crate::env::{StepBatch, VecEnv};
 use crate::loop_time::{timed, LoopTime};
 use crate::offpolicy::{Policy, TrainEvent};
+
+/// The labelling side of a DAgger run: a policy over the rows that can say which of its last
+/// call's rows a near teacher labelled (`dagger.near_weight` weighs those in the loss).
+pub trait Labeller: Policy {
+    /// Whether row `i` of the last `act_deterministic` call was labelled by a near teacher.
+    /// Default: none was.
+    fn labelled_near(&self, _i: usize) -> bool {
+        false
+    }
+}
 
 /// Loop state that persists between chunks.
 #[derive(Clone, Debug)]
@@ -35,8 +45,8 @@ pub struct DaggerTrainer {
     teacher_in: Vec<f32>,
     teacher_act: Vec<f32>,
     step: StepBatch,
-    rows: Vec<f32>,
-    labels: Vec<f32>,
+    batch: Batch,
+    weights: Vec<f32>,
 }
 
 impl DaggerTrainer {
@@ -63,8 +73,8 @@ impl DaggerTrainer {
             teacher_in: vec![0.0; n * frame_dim],
             teacher_act: vec![0.0; n * a],
             step: StepBatch::new(n, o),
-            rows: vec![],
-            labels: vec![],
+            batch: Batch::default(),
+            weights: vec![],
         })
     }
 
@@ -77,7 +87,7 @@ impl DaggerTrainer {
     pub fn run<E: VecEnv>(
         &mut self,
         student: &mut Dagger,
-        teacher: &mut dyn Policy,
+        teacher: &mut dyn Labeller,
         env: &mut E,
         vector_steps: u64,
         hook: &mut dyn FnMut(TrainEvent<'_, DaggerLosses>) -> ControlFlow<()>,
@@ -89,7 +99,8 @@ impl DaggerTrainer {
             timed(&mut time.act_s, || self.choose_actions(student, teacher, (n, o, a), beta));
             timed(&mut time.store_s, || {
                 for i in 0..n {
-                    self.aggregate.push(&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
+                    let (row, label) = (&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
+                    self.aggregate.push(row, label, teacher.labelled_near(i));
                 }
             });
             timed(&mut time.env_s, || env.step(&self.act, &mut self.step))?;
@@ -114,7 +125,7 @@ impl DaggerTrainer {
     fn choose_actions(
         &mut self,
         student: &mut Dagger,
-        teacher: &mut dyn Policy,
+        teacher: &mut dyn Labeller,
         dims: (usize, usize, usize),
         beta: f64,
     ) {
@@ -142,10 +153,13 @@ impl DaggerTrainer {
     ) -> ControlFlow<()> {
         let b = self.cfg.batch_size;
         for _ in 0..self.cfg.updates_per_step * n {
-            self.aggregate.sample(b, &mut student.rng, &mut self.rows, &mut self.labels);
-            let imitation_loss = student.update(&self.rows, &self.labels, b);
+            self.aggregate.sample(b, &mut student.rng, &mut self.batch);
+            let w = self.cfg.near_weight;
+            self.weights.clear();
+            self.weights.extend(self.batch.near.iter().map(|&near| if near { w } else { 1.0 }));
+            student.update(&self.batch.rows, &self.batch.labels, &self.weights);
             self.updates += 1;
-            let losses = DaggerLosses { imitation_loss, teacher_share: beta };
+            let losses = parts(student.row_errors(), &self.batch.near, beta);
             let ev = TrainEvent::Update { env_steps: self.env_steps, updates: self.updates, losses: &losses };
             if hook(ev).is_break() {
                 return ControlFlow::Break(());
@@ -153,6 +167,23 @@ impl DaggerTrainer {
         }
         ControlFlow::Continue(())
     }
+}
+
+/// The minibatch's unweighted imitation loss, split into the near teacher's rows and the rest.
+pub(super) fn parts(row_err: &[f32], near: &[bool], teacher_share: f32) -> DaggerLosses {
+    let n = row_err.len().max(1) as f32;
+    let (mut near_part, mut far_part, mut near_rows) = (0.0, 0.0, 0usize);
+    for (&e, &is_near) in row_err.iter().zip(near) {
+        if is_near {
+            near_part += e;
+            near_rows += 1;
+        } else {
+            far_part += e;
+        }
+    }
+    let (near_part, far_part) = (near_part / n, far_part / n);
+    let near_share = near_rows as f32 / n;
+    DaggerLosses { imitation_loss: near_part + far_part, near_part, far_part, near_share, teacher_share }
 }
 
 impl crate::checkpoint::Checkpoint for DaggerTrainer {
