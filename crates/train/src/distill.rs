@@ -103,6 +103,7 @@ pub fn build(
         Some(p) => {
             let (near, cols) = load_near_teacher(p, env, &cfg.env.obs, b.history.as_ref())?;
             Teacher::split(far, near, cols, cfg.dagger.near_m as f32)
+                .with_unlabelled_to(cfg.dagger.unlabelled_to_m as f32)
         }
     };
     let dc = DaggerConfig { seed, ..cfg.dagger.clone() };

@@ -29,10 +29,12 @@ struct Near {
     policy: ExportedPolicy,
     cols: ObstacleCols,
     near_m: f32,
+    unlabelled_to_m: f32,
     frames: Vec<f32>,
     far_act: Vec<f32>,
     near_act: Vec<f32>,
     close: Vec<bool>,
+    skipped: Vec<bool>,
     labelled: u64,
 }
 
@@ -56,13 +58,24 @@ impl Teacher {
             policy: near,
             cols,
             near_m,
+            unlabelled_to_m: 0.0,
             frames: vec![],
             far_act: vec![],
             near_act: vec![],
             close: vec![],
+            skipped: vec![],
             labelled: 0,
         };
         Self { far, near: Some(near) }
+    }
+
+    /// With a split: the states whose obstacle lies farther than `near_m` but within `to_m`
+    /// metres are left unlabelled (`dagger.unlabelled_to_m`; 0: none).
+    pub fn with_unlabelled_to(mut self, to_m: f32) -> Self {
+        if let Some(n) = self.near.as_mut() {
+            n.unlabelled_to_m = to_m;
+        }
+        self
     }
 
     /// How many of a row's leading columns the teacher reads: the frame alone, or the
@@ -86,8 +99,12 @@ impl Policy for Teacher {
             near.frames.extend_from_slice(&obs[i * row..i * row + frame]);
         }
         near.close.clear();
+        near.skipped.clear();
         for i in 0..n {
-            near.close.push(near.cols.is_near(&near.frames[i * frame..(i + 1) * frame], near.near_m));
+            let f = &near.frames[i * frame..(i + 1) * frame];
+            let close = near.cols.is_near(f, near.near_m);
+            near.close.push(close);
+            near.skipped.push(!close && near.cols.is_near(f, near.unlabelled_to_m));
         }
         let closes = near.close.iter().filter(|&&c| c).count();
         near.labelled += closes as u64;
@@ -110,6 +127,10 @@ impl Policy for Teacher {
 impl Labeller for Teacher {
     fn labelled_near(&self, i: usize) -> bool {
         self.near.as_ref().is_some_and(|n| n.close.get(i).copied().unwrap_or(false))
+    }
+
+    fn unlabelled(&self, i: usize) -> bool {
+        self.near.as_ref().is_some_and(|n| n.skipped.get(i).copied().unwrap_or(false))
     }
 }
 

@@ -134,6 +134,11 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     assert_eq!(split.near_labels(), 1);
     use hexapod_rl::Labeller as _;
     assert!(split.labelled_near(0) && !split.labelled_near(1), "each row says who labelled it");
+    assert!(!split.unlabelled(0) && !split.unlabelled(1));
+    let mut split = split.with_unlabelled_to(2.5);
+    split.act_deterministic(&rows, 2, &mut got);
+    assert!(split.labelled_near(0) && !split.unlabelled(0), "0.3 m: still the blind teacher's");
+    assert!(split.unlabelled(1) && !split.labelled_near(1), "2 m, inside 2.5 m: left unlabelled");
     // The student trains with the split labels, the near rows' loss logged apart.
     let mut cfg = student_cfg(&t);
     cfg.dagger.near_teacher = Some(near.clone());
@@ -159,6 +164,10 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     let e = train(&cfg, &dir("near-far"), false, &AtomicBool::new(false)).expect_err("near_m");
     assert!(e.to_string().contains("dagger.near_m"), "{e}");
     cfg.dagger.near_m = 0.8;
+    cfg.dagger.unlabelled_to_m = 0.5;
+    let e = train(&cfg, &dir("near-far"), false, &AtomicBool::new(false)).expect_err("inside near_m");
+    assert!(e.to_string().contains("dagger.unlabelled_to_m"), "{e}");
+    cfg.dagger.unlabelled_to_m = 0.0;
     // The privileged teacher keeps no window: not a near teacher.
     cfg.dagger.near_teacher = Some(t.clone());
     let e = train(&cfg, &dir("near-windowless"), false, &AtomicBool::new(false)).expect_err("no window");

@@ -27,6 +27,13 @@ pub struct DaggerConfig {
     /// labels more closely at the far labels' cost (`losses/near_part` and `far_part` log the
     /// two parts of the unweighted loss, `losses/near_share` the near rows' share of a batch).
     pub near_weight: f32,
+    /// With `near_teacher`: the states whose obstacle edge lies farther than `near_m` but
+    /// within this distance of the torso are left unlabelled and not stored \[m\]. Neither
+    /// teacher's action there follows from what the student reads: the privileged one already
+    /// turns for what it sees, the blind one acts as it would on bare ground, which is its own
+    /// walk, not the privileged teacher's. The student's action there is what it learns from
+    /// the other states. Default 0: every state is labelled.
+    pub unlabelled_to_m: f64,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
     /// Minibatch size \[labelled states\] (default 256).
@@ -53,6 +60,7 @@ impl Default for DaggerConfig {
             near_teacher: None,
             near_m: 0.8,
             near_weight: 1.0,
+            unlabelled_to_m: 0.0,
             lr: 5e-4,
             batch_size: 256,
             buffer_size: 200_000,
@@ -69,6 +77,9 @@ impl DaggerConfig {
     pub fn validate(&self) -> Result<(), crate::RlError> {
         crate::check_range("dagger.near_m", self.near_m, 0.0, 3.0)?;
         crate::check_range("dagger.near_weight", self.near_weight.into(), 0.0, 100.0)?;
+        if self.unlabelled_to_m != 0.0 {
+            crate::check_range("dagger.unlabelled_to_m", self.unlabelled_to_m, self.near_m, 3.0)?;
+        }
         crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
         crate::check_range("dagger.batch_size", self.batch_size as f64, 1.0, f64::MAX)?;
         crate::check_range("dagger.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;

@@ -24,6 +24,31 @@ impl Policy for Teacher {
 
 impl Labeller for Teacher {}
 
+/// The same controller, declining to label any state.
+struct Silent;
+
+impl Policy for Silent {
+    fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+        Teacher.act_deterministic(obs, n, out);
+    }
+}
+
+impl Labeller for Silent {
+    fn unlabelled(&self, _i: usize) -> bool {
+        true
+    }
+}
+
+#[test]
+fn states_left_unlabelled_are_not_stored_and_give_no_update() {
+    let mut env = Pendulum::new(2);
+    let mut s = student(cfg());
+    let mut tr = DaggerTrainer::new(cfg(), &mut env, 3, 7).expect("reset");
+    let flow = tr.run(&mut s, &mut Silent, &mut env, 300, &mut |_| ControlFlow::Continue(())).expect("run");
+    assert!(flow.is_continue());
+    assert_eq!((tr.aggregate_len(), tr.updates, tr.env_steps), (0, 0, 600));
+}
+
 fn cfg() -> DaggerConfig {
     DaggerConfig {
         lr: 3e-3,

@@ -24,6 +24,12 @@ pub trait Labeller: Policy {
     fn labelled_near(&self, _i: usize) -> bool {
         false
     }
+
+    /// Whether row `i` of the last call is left unlabelled (its label is not stored).
+    /// Default: every row is labelled.
+    fn unlabelled(&self, _i: usize) -> bool {
+        false
+    }
 }
 
 /// Loop state that persists between chunks.
@@ -98,7 +104,7 @@ impl DaggerTrainer {
             let beta = teacher_share(self.env_steps, self.cfg.learning_starts, self.cfg.teacher_decay_steps);
             timed(&mut time.act_s, || self.choose_actions(student, teacher, (n, o, a), beta));
             timed(&mut time.store_s, || {
-                for i in 0..n {
+                for i in (0..n).filter(|&i| !teacher.unlabelled(i)) {
                     let (row, label) = (&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
                     self.aggregate.push(row, label, teacher.labelled_near(i));
                 }
@@ -107,7 +113,8 @@ impl DaggerTrainer {
             self.obs.copy_from_slice(&self.step.obs);
             self.env_steps += n as u64;
             self.time = time;
-            if self.env_steps < self.cfg.learning_starts {
+            // Nothing to regress on yet: before `learning_starts`, or every state so far unlabelled.
+            if self.env_steps < self.cfg.learning_starts || self.aggregate.len == 0 {
                 continue;
             }
             let mut update_s = self.time.update_s;
