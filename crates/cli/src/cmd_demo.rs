@@ -98,6 +98,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             out_dir: None,
             perturb: Default::default(),
             handover: None,
+            shadow: false,
         };
         let blind_dir = d.policies.join(BLIND);
         if cmd_eval::policy_file(&blind_dir).is_ok() {

@@ -46,6 +46,8 @@ pub struct EvalArgs {
     /// With `--controller handover`: the policy that drives near an obstacle, and within how
     /// many metres of its edge \[m\].
     pub handover: Option<(PathBuf, f32)>,
+    /// With `--controller handover`: the near policy only shadows (`--shadow`).
+    pub shadow: bool,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -104,6 +106,8 @@ pub struct ControllerArgs {
     pub perturb: RandomizeConfig,
     /// For `handover`: the near policy and the distance to an obstacle's edge it drives within.
     pub handover: Option<(PathBuf, f32)>,
+    /// For `handover`: the near policy's actions are only compared, not executed.
+    pub shadow: bool,
 }
 
 /// Build the env config and controller named by `c` for `task` and hand them to `f`; returns
@@ -189,8 +193,15 @@ fn with_handover<T>(
     let cfg = policy_env_config(&far, &path, task, c)?;
     let mut ctrl = HandoverController::new(far, near, *near_m)
         .map_err(|why| anyhow::anyhow!("--handover-to `{}`: {why}", near_path.display()))?;
+    if c.shadow {
+        ctrl = ctrl.shadow();
+    }
     let out = f(&cfg, &mut ctrl)?;
-    let label = format!("{} → {} within {near_m} m", dir.display(), near_dir.display());
+    if c.shadow {
+        eprintln!("{}", serde_json::json!({ "shadow_gap": ctrl.gap }));
+    }
+    let verb = if c.shadow { "shadowed by" } else { "→" };
+    let label = format!("{} {verb} {} within {near_m} m", dir.display(), near_dir.display());
     Ok((out, Some(label)))
 }
 
@@ -213,6 +224,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         policy: a.policy.clone(),
         perturb: a.perturb.clone(),
         handover: a.handover.clone(),
+        shadow: a.shadow,
     };
     let mut bodies: Option<BodyFrames> = None;
     let record = a.out_dir.is_some();

@@ -124,6 +124,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             policy: Some(p.clone()),
             perturb: Default::default(),
             handover: None,
+            shadow: false,
         })
         .collect();
     for c in &a.controllers {
@@ -136,6 +137,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             policy: None,
             perturb: Default::default(),
             handover: None,
+            shadow: false,
         });
     }
     if specs.is_empty() && a.eval_dirs.is_empty() {

@@ -32,6 +32,10 @@ pub struct EvalCli {
     /// which --handover-to drives [m].
     #[arg(long, default_value_t = 0.8)]
     pub handover_m: f32,
+    /// With --controller handover: --policy drives everywhere; where --handover-to would, its
+    /// actions' gap to the driving ones is printed (stderr, one JSON line, by distance band).
+    #[arg(long)]
+    pub shadow: bool,
     /// Number of episodes.
     #[arg(long, default_value_t = 20)]
     pub episodes: usize,
@@ -69,6 +73,7 @@ impl EvalCli {
             out_dir: self.out_dir,
             perturb,
             handover,
+            shadow: self.shadow,
         })
     }
 }

@@ -253,6 +253,7 @@ fn run(cli: Cli) -> Result<()> {
                 out_dir: None,
                 perturb: Default::default(),
                 handover: None,
+                shadow: false,
             };
             print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }

@@ -21,8 +21,42 @@ pub struct HandoverController {
     name: String,
     stack: Option<FrameStack>,
     row: Vec<f32>,
-    /// Steps driven by `near` since the controller was built.
+    shadow: bool,
+    near_act: Vec<f32>,
+    /// Steps driven by `near` (in shadow mode: where it would have) since the controller was
+    /// built.
     pub near_steps: u64,
+    /// In shadow mode: how far the driving policy's actions lie from the near policy's, by the
+    /// obstacle edge's distance from the torso.
+    pub gap: ShadowGap,
+}
+
+/// Mean squared gap `Σ_j (a_j − a*_j)² / A` between the driving policy's action and the near
+/// policy's, the imitation loss's measure, over the steps in each distance band (edges in
+/// metres from the torso to the obstacle's edge: ≤ 0 on a hill's flank or over a pit).
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct ShadowGap {
+    /// Upper edges of the bands \[m\]: ≤ 0, ≤ 0.2, ≤ 0.4, ≤ 0.8, ≤ 3.
+    pub upper_m: Vec<f32>,
+    /// Steps in each band.
+    pub steps: Vec<u64>,
+    /// Sum of the per-step gaps in each band (divide by `steps` for the mean).
+    pub sum: Vec<f64>,
+}
+
+const BANDS_M: [f32; 5] = [0.0, 0.2, 0.4, 0.8, 3.0];
+
+impl ShadowGap {
+    fn new() -> Self {
+        Self { upper_m: BANDS_M.to_vec(), steps: vec![0; BANDS_M.len()], sum: vec![0.0; BANDS_M.len()] }
+    }
+
+    fn add(&mut self, distance: f32, a: &[f32], b: &[f32]) {
+        let Some(k) = BANDS_M.iter().position(|&u| distance <= u) else { return };
+        let g: f32 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f32>() / a.len().max(1) as f32;
+        self.steps[k] += 1;
+        self.sum[k] += f64::from(g);
+    }
 }
 
 impl HandoverController {
@@ -42,7 +76,18 @@ impl HandoverController {
         let name = format!("handover at {near_m} m");
         let stack = f.history.clone().map(FrameStack::new);
         let row = vec![0.0; f.obs_dim];
-        Ok(Self { far, near, near_m, name, stack, row, near_steps: 0 })
+        let near_act = vec![0.0; f.act_dim];
+        let (shadow, gap) = (false, ShadowGap::new());
+        Ok(Self { far, near, near_m, name, stack, row, shadow, near_act, near_steps: 0, gap })
+    }
+
+    /// Shadow mode: `far` drives everywhere, and within `near_m` of an obstacle `near`'s action
+    /// is only computed and its gap to `far`'s logged ([`Self::gap`]): the student's fit to its
+    /// near labels, on its own approach.
+    pub fn shadow(mut self) -> Self {
+        self.shadow = true;
+        self.name = format!("shadowed within {} m", self.near_m);
+        self
     }
 }
 
@@ -65,11 +110,16 @@ impl Controller for HandoverController {
             Some(s) => s.push_row(&obs[..self.far.frame_dim()], &mut self.row),
             None => self.row.copy_from_slice(&obs[..self.far.meta.obs_dim]),
         }
-        if cols.is_near(obs, self.near_m) {
-            self.near_steps += 1;
+        let near = cols.is_near(obs, self.near_m);
+        self.near_steps += u64::from(near);
+        if near && !self.shadow {
             self.near.act_rows(&self.row, 1, out);
-        } else {
-            self.far.act_rows(&self.row, 1, out);
+            return Ok(());
+        }
+        self.far.act_rows(&self.row, 1, out);
+        if near {
+            self.near.act_rows(&self.row, 1, &mut self.near_act);
+            self.gap.add(obs[cols.distance], out, &self.near_act);
         }
         Ok(())
     }

@@ -1,7 +1,8 @@
 //! The handover diagnostic (`hexapod eval --controller handover`): two blind policies over the
 //! same rows, switched by the simulator's distance to the nearest obstacle. Within reach of
-//! every obstacle it is the near policy, on bare ground the far one, episode for episode; two
-//! policies that read other rows are refused.
+//! every obstacle it is the near policy, on bare ground the far one, episode for episode;
+//! shadowed, the far one drives and the near one's gap to it is logged; two policies that read
+//! other rows are refused.
 
 mod common;
 
@@ -52,6 +53,15 @@ fn the_handover_is_the_near_policy_by_an_obstacle_and_the_far_one_elsewhere() {
     let mut bare = HandoverController::new(load(&a), load(&b), 0.8).expect("same rows");
     assert_eq!(returns(env, TaskKind::Walk, &mut bare), plain(env, TaskKind::Walk, &a));
     assert_eq!(bare.near_steps, 0);
+    // Shadowed, the far policy drives everywhere; the near one's gap to it is logged by band.
+    let mut shadow = HandoverController::new(load(&a), load(&b), 3.0).expect("same rows").shadow();
+    assert_eq!(returns(env, TaskKind::AvoidPit, &mut shadow), pit_a);
+    let steps: u64 = shadow.gap.steps.iter().sum();
+    assert!(steps > 0 && steps == shadow.near_steps, "{:?}", shadow.gap);
+    assert!(shadow.gap.sum.iter().sum::<f64>() > 0.0, "two policies apart");
+    let mut itself = HandoverController::new(load(&a), load(&a), 3.0).expect("same rows").shadow();
+    returns(env, TaskKind::AvoidPit, &mut itself);
+    assert!(itself.near_steps > 0 && itself.gap.sum.iter().all(|&g| g == 0.0), "{:?}", itself.gap);
     let walk = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../policies/walk/policy.safetensors");
     let e = HandoverController::new(load(&a), load(&walk), 0.8).err().expect("other rows");
     assert!(e.contains("other rows"), "{e}");
