@@ -104,6 +104,27 @@ fn obstacle_start(policy: &ExportedPolicy) -> usize {
     s["range"]["start"].as_u64().expect("start") as usize
 }
 
+/// The split student's loss parts add up and its near rows are there; weighing them more trains
+/// another student from the same labels.
+fn near_rows_are_logged_apart_and_weighed(cfg: &TrainConfig, sd: &Path, wd: &Path) {
+    let s = train(cfg, sd, false, &AtomicBool::new(false)).expect("student");
+    assert_eq!(s.env_steps, 300);
+    let scalars = std::fs::read_to_string(sd.join("scalars.csv")).expect("scalars");
+    let last = |tag: &str| -> f64 {
+        let line = scalars.lines().rfind(|l| l.contains(tag)).expect(tag);
+        line.rsplit(',').next().and_then(|v| v.parse().ok()).expect("value")
+    };
+    let (near_part, far_part) = (last("losses/near_part"), last("losses/far_part"));
+    assert!((near_part + far_part - last("losses/imitation_loss")).abs() < 1e-5);
+    assert!(last("losses/near_share") > 0.0, "the run's states by the obstacle are labelled near");
+    let mut cfg = cfg.clone();
+    cfg.dagger.near_weight = 4.0;
+    let w = train(&cfg, wd, false, &AtomicBool::new(false)).expect("weighted");
+    let (p1, p4) = (RunFiles::new(sd).policy_last, RunFiles::new(wd).policy_last);
+    assert_ne!(std::fs::read(p1).expect("p1"), std::fs::read(p4).expect("p4"), "near_weight must act");
+    assert_eq!(w.env_steps, 300);
+}
+
 #[test]
 fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_window() {
     use hexapod_rl::Policy as _;
@@ -143,23 +164,7 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     let mut cfg = student_cfg(&t);
     cfg.dagger.near_teacher = Some(near.clone());
     let (sd, wd) = (dir("near-student"), dir("near-weighted"));
-    let s = train(&cfg, &sd, false, &AtomicBool::new(false)).expect("student");
-    assert_eq!(s.env_steps, 300);
-    let scalars = std::fs::read_to_string(sd.join("scalars.csv")).expect("scalars");
-    let last = |tag: &str| -> f64 {
-        let line = scalars.lines().rfind(|l| l.contains(tag)).expect(tag);
-        line.rsplit(',').next().and_then(|v| v.parse().ok()).expect("value")
-    };
-    let (near_part, far_part) = (last("losses/near_part"), last("losses/far_part"));
-    assert!((near_part + far_part - last("losses/imitation_loss")).abs() < 1e-5);
-    assert!(last("losses/near_share") > 0.0, "the run's states by the obstacle are labelled near");
-    // Weighing the near rows more trains another student from the same labels.
-    cfg.dagger.near_weight = 4.0;
-    let w = train(&cfg, &wd, false, &AtomicBool::new(false)).expect("weighted");
-    let (p1, p4) = (RunFiles::new(&sd).policy_last, RunFiles::new(&wd).policy_last);
-    assert_ne!(std::fs::read(p1).expect("p1"), std::fs::read(p4).expect("p4"), "near_weight must act");
-    assert_eq!(w.env_steps, 300);
-    cfg.dagger.near_weight = 1.0;
+    near_rows_are_logged_apart_and_weighed(&cfg, &sd, &wd);
     cfg.dagger.near_m = 5.0;
     let e = train(&cfg, &dir("near-far"), false, &AtomicBool::new(false)).expect_err("near_m");
     assert!(e.to_string().contains("dagger.near_m"), "{e}");
