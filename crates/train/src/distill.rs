@@ -77,10 +77,9 @@ pub fn load_near_teacher(
     if let Some(why) = misfit(&policy, env.obs_dim(), env, obs)? {
         return Err(no(why));
     }
-    let Some(slice) = env.inner().first().layout().get("obstacle") else {
+    let Some(cols) = ObstacleCols::of(env.inner().first().layout()) else {
         return Err(no("the split needs the frame's obstacle slice: set `env.obs.privileged`".into()));
     };
-    let cols = ObstacleCols { kind: slice.range.start, distance: slice.range.start + 1 };
     Ok((policy, cols))
 }
 

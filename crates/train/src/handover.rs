@@ -97,7 +97,7 @@ impl Controller for HandoverController {
     }
 
     fn act(&mut self, env: &HexapodEnv, obs: &[f32], _t: f64, out: &mut [f32]) -> Result<(), TrainError> {
-        let Some(slice) = env.layout().get("obstacle") else {
+        let Some(cols) = ObstacleCols::of(env.layout()) else {
             return Err(TrainError::Config {
                 path: "handover".into(),
                 reason: "the handover needs the frame's obstacle slice: the far policy's \
@@ -105,7 +105,6 @@ impl Controller for HandoverController {
                     .into(),
             });
         };
-        let cols = ObstacleCols { kind: slice.range.start, distance: slice.range.start + 1 };
         match &mut self.stack {
             Some(s) => s.push_row(&obs[..self.far.frame_dim()], &mut self.row),
             None => self.row.copy_from_slice(&obs[..self.far.meta.obs_dim]),

@@ -17,6 +17,13 @@ pub struct ObstacleCols {
 }
 
 impl ObstacleCols {
+    /// The columns of `layout`'s obstacle slice; `None` if its frame has none (no
+    /// `env.obs.privileged`).
+    pub fn of(layout: &hexapod_env::obs::ObsLayout) -> Option<Self> {
+        let start = layout.get("obstacle")?.range.start;
+        Some(Self { kind: start, distance: start + 1 })
+    }
+
     /// Whether `frame` has an obstacle whose edge lies within `near_m` of the torso.
     pub fn is_near(&self, frame: &[f32], near_m: f32) -> bool {
         frame[self.kind] != 0.0 && frame[self.distance] <= near_m
