@@ -11,7 +11,11 @@
 //! - with the gait prior the tripods trade places, which is the same gait half a period later,
 //!   so the phase (sin 2πφ, cos 2πφ) changes sign. During the gait's start-up ramp that twin
 //!   state is not one the env visits (the ramp is not observed either); the error is confined
-//!   to the first `ramp_time` of each episode.
+//!   to the first `ramp_time` of each episode;
+//! - of the steering entries (`crates/gait/src/steer.rs`) the turn changes sign (the sides' strides
+//!   swap), stride and body height keep theirs;
+//! - the privileged slices: contacts swap legs, the terrain scan's rows at y = ±0.2 m swap, and
+//!   the obstacle's bearing changes sign (its sine).
 //!
 //! Each entry is (index read, sign): `out[i] = sign · x[index]`.
 
@@ -29,8 +33,26 @@ pub fn joint_mirror() -> [(usize, f32); 18] {
     m
 }
 
-/// The reflection of an observation with `layout`.
-pub fn obs_mirror(layout: &ObsLayout) -> Vec<(usize, f32)> {
+/// The reflection of an action `act_dim` wide: the 18 joint residuals, then with steering its
+/// three entries (turn, stride, body height). None for any other width.
+pub fn action_mirror(act_dim: usize) -> Option<Vec<(usize, f32)>> {
+    let mut m = joint_mirror().to_vec();
+    match act_dim {
+        18 => {}
+        21 => m.extend([(18, -1.0), (19, 1.0), (20, 1.0)]),
+        _ => return None,
+    }
+    Some(m)
+}
+
+/// The terrain scan's reflection: the 5 × 3 grid is x-major with y ∈ {−0.2, 0, 0.2} m.
+fn scan_mirror() -> Vec<(usize, f32)> {
+    (0..crate::privileged::SCAN).map(|k| (k - k % 3 + (2 - k % 3), 1.0)).collect()
+}
+
+/// The reflection of an observation with `layout`. None where a slice has none (a
+/// `prev_action` neither 18 nor 21 wide).
+pub fn obs_mirror(layout: &ObsLayout) -> Option<Vec<(usize, f32)>> {
     let mut out = Vec::with_capacity(layout.dim);
     for s in &layout.slices {
         let at = s.range.start;
@@ -38,16 +60,23 @@ pub fn obs_mirror(layout: &ObsLayout) -> Vec<(usize, f32)> {
             "position" | "lin_vel" | "lin_vel_est" => vec![(0, 1.0), (1, -1.0), (2, 1.0)],
             "orientation" => vec![(0, 1.0), (1, -1.0), (2, 1.0), (3, -1.0)],
             "ang_vel" => vec![(0, -1.0), (1, 1.0), (2, -1.0)],
-            "joint_pos" | "joint_vel" | "prev_action" => joint_mirror().to_vec(),
+            "joint_pos" | "joint_vel" => joint_mirror().to_vec(),
+            "prev_action" => action_mirror(s.range.len())?,
             "gait_phase" => vec![(0, -1.0), (1, -1.0)],
             // The mode is symmetric; the detour's side and the heading error change sign.
             "reflex" => vec![(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, -1.0), (5, -1.0)],
+            "contacts" => (0..6).map(|k| ((k + 3) % 6, 1.0)).collect(),
+            "terrain_scan" => scan_mirror(),
+            // Kind, edge distance, sin and cos of the bearing.
+            "obstacle" => vec![(0, 1.0), (1, 1.0), (2, -1.0), (3, 1.0)],
             _ => (0..s.range.len()).map(|i| (i, 1.0)).collect(),
         };
-        debug_assert_eq!(signs.len(), s.range.len(), "slice {}", s.name);
+        if signs.len() != s.range.len() {
+            return None;
+        }
         out.extend(signs.into_iter().map(|(i, g)| (at + i, g)));
     }
-    out
+    Some(out)
 }
 
 #[cfg(test)]
@@ -57,18 +86,47 @@ mod tests {
 
     #[test]
     fn every_slice_of_the_widest_layout_is_a_signed_involution() {
-        let mut cfg =
-            ObsConfig { paper_position: true, prev_action: true, command: true, ..Default::default() };
+        let mut cfg = ObsConfig {
+            paper_position: true,
+            prev_action: true,
+            command: true,
+            privileged: true,
+            ..Default::default()
+        };
         cfg.velocity_estimate.enabled = true;
-        let layout = ObsLayout::new(&cfg, true, true, 18);
-        assert!(layout.get("lin_vel_est").is_some());
-        let m = obs_mirror(&layout);
-        assert_eq!(m.len(), layout.dim);
-        for (i, &(s, g)) in m.iter().enumerate() {
-            assert_eq!(m[s], (i, g), "entry {i}");
+        for act_dim in [18, 21] {
+            let layout = ObsLayout::new(&cfg, true, true, act_dim);
+            assert!(layout.get("lin_vel_est").is_some() && layout.get("obstacle").is_some());
+            let m = obs_mirror(&layout).expect("every slice reflects");
+            assert_eq!(m.len(), layout.dim);
+            for (i, &(s, g)) in m.iter().enumerate() {
+                assert_eq!(m[s], (i, g), "entry {i}");
+            }
         }
+        assert!(obs_mirror(&ObsLayout::new(&cfg, true, true, 12)).is_none(), "no 12-wide action mirror");
         let joints = joint_mirror();
         assert_eq!(joints[0], (9, -1.0), "LF coxa ↔ RF coxa, sign flipped");
         assert_eq!(joints[4], (13, 1.0), "LM femur ↔ RM femur");
+    }
+
+    #[test]
+    fn privileged_slices_reflect_as_the_scan_grid_and_the_bearing_say() {
+        let cfg = ObsConfig { privileged: true, ..Default::default() };
+        let layout = ObsLayout::new(&cfg, false, false, 18);
+        let m = obs_mirror(&layout).expect("reflects");
+        let (scan, ob) =
+            (layout.get("terrain_scan").expect("scan"), layout.get("obstacle").expect("obstacle"));
+        let at = |k: usize| m[scan.range.start + k];
+        // Row x = −0.1 m: y = −0.2 ↔ y = 0.2, the centre stays; row x = 0.5 m likewise.
+        assert_eq!(
+            [at(0).0, at(1).0, at(2).0],
+            [scan.range.start + 2, scan.range.start + 1, scan.range.start]
+        );
+        assert_eq!(at(12).0, scan.range.start + 14);
+        assert_eq!(m[ob.range.start + 2], (ob.range.start + 2, -1.0), "sin of the bearing flips");
+        let c = layout.get("contacts").expect("contacts").range.start;
+        assert_eq!(m[c], (c + 3, 1.0), "LF contact ↔ RF contact");
+        let act = action_mirror(21).expect("steered");
+        assert_eq!(act[18..], [(18, -1.0), (19, 1.0), (20, 1.0)], "turn flips, stride and height stay");
     }
 }

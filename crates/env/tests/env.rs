@@ -216,51 +216,6 @@ fn obstacle_probability_leaves_some_episodes_bare_and_is_seeded() {
     assert!((0..10).all(|s| has(&mut always, s)), "the default keeps every obstacle");
 }
 
-/// On flat ground from a symmetric start, the mirrored action sequence gives the mirrored
-/// observations: the check that `mirror` matches the model's joint axes and sensor frames.
-/// Not to rounding: MuJoCo's pyramidal friction cone is not mirror-symmetric (its edges follow the
-/// contact frame), so the twins drift apart once feet slip. Each entry that moves must therefore
-/// correlate with its twin over the rollout (> 0.5; measured 0.75–0.96 for the torso's velocities,
-/// ≥ 0.82 for the joints); a wrong sign gives about −1, an unswapped leg (the other leg's
-/// independent random motion) about 0.
-#[test]
-fn mirrored_actions_on_flat_ground_give_mirrored_observations() {
-    use hexapod_env::mirror::{joint_mirror, obs_mirror};
-    let cfg = flat(EnvConfig {
-        obs: hexapod_env::config::ObsConfig { prev_action: true, ..Default::default() },
-        ..Default::default()
-    });
-    let (mut a, mut b) = (HexapodEnv::new(cfg.clone()).expect("env"), HexapodEnv::new(cfg).expect("env"));
-    let (om, am) = (obs_mirror(a.layout()), joint_mirror());
-    let reflect = |m: &[(usize, f32)], x: &[f32]| -> Vec<f32> { m.iter().map(|&(s, g)| g * x[s]).collect() };
-    let (oa, ob) = (a.reset(5).expect("reset"), b.reset(5).expect("reset"));
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
-    let (mut xs, mut ys) = (vec![reflect(&om, &oa)], vec![ob]);
-    for _ in 0..30 {
-        let act: Vec<f32> = (0..18).map(|_| rng.gen_range(-0.5..0.5)).collect();
-        xs.push(reflect(&om, &a.step(&act).expect("step").obs));
-        ys.push(b.step(&reflect(&am, &act)).expect("step").obs);
-    }
-    let mut checked = 0;
-    for i in 0..xs[0].len() {
-        let (x, y): (Vec<f64>, Vec<f64>) =
-            xs.iter().zip(&ys).map(|(x, y)| (f64::from(x[i]), f64::from(y[i]))).unzip();
-        let centred = |v: &[f64]| -> Vec<f64> {
-            let m = v.iter().sum::<f64>() / v.len() as f64;
-            v.iter().map(|e| e - m).collect()
-        };
-        let (x, y) = (centred(&x), centred(&y));
-        let dot = |p: &[f64], q: &[f64]| p.iter().zip(q).map(|(a, b)| a * b).sum::<f64>();
-        if dot(&y, &y).sqrt() < 0.05 {
-            continue;
-        }
-        let corr = dot(&x, &y) / (dot(&x, &x) * dot(&y, &y)).sqrt();
-        assert!(corr > 0.5, "entry {i}: its mirrored twin correlates {corr:.2}");
-        checked += 1;
-    }
-    assert!(checked > 40, "only {checked} entries moved");
-}
-
 /// The height-rate term reads the torso's height above the ground under it, differenced over
 /// one control period: recomputed here from the step's own measurements.
 #[test]

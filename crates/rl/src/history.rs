@@ -35,6 +35,23 @@ impl HistoryConfig {
         self.frames * self.channels()
     }
 
+    /// The reflection of the window, given the frame's (`(index read, sign)` per frame column):
+    /// each remembered frame is reflected as the frame is. An error names a kept column whose
+    /// reflection the window does not keep.
+    pub fn mirror(&self, frame: &[(usize, f32)]) -> Result<Vec<(usize, f32)>, String> {
+        let kept: Vec<usize> = self.cols.iter().flat_map(|r| r.clone()).collect();
+        let mut per_frame = Vec::with_capacity(kept.len());
+        for &col in &kept {
+            let &(src, sign) = frame.get(col).ok_or(format!("history: column {col} has no reflection"))?;
+            let ch = kept.iter().position(|&k| k == src).ok_or(format!(
+                "history: column {col} reflects to column {src}, which the window does not keep"
+            ))?;
+            per_frame.push((ch, sign));
+        }
+        let c = kept.len();
+        Ok((0..self.frames).flat_map(|t| per_frame.iter().map(move |&(ch, g)| (t * c + ch, g))).collect())
+    }
+
     /// Check the shape against a frame of `frame_dim` columns.
     pub fn validate(&self, frame_dim: usize) -> Result<(), String> {
         if self.frames == 0 || self.stride == 0 || self.channels() == 0 {
@@ -176,6 +193,16 @@ mod tests {
         s.push(&frame(7.0));
         s.write(&mut out);
         assert_eq!(out, [0.0, 0.0, 0.0, 0.0, 17.0, 27.0]);
+    }
+
+    #[test]
+    fn the_window_reflects_frame_by_frame_and_refuses_an_unkept_twin() {
+        // Frame columns 1 and 3 are each other's twins with a sign flip; 0 and 2 stay.
+        let frame = [(0, 1.0), (3, -1.0), (2, 1.0), (1, -1.0)];
+        let m = cfg().mirror(&frame).expect("both twins kept");
+        assert_eq!(m, vec![(1, -1.0), (0, -1.0), (3, -1.0), (2, -1.0), (5, -1.0), (4, -1.0)]);
+        let one = HistoryConfig { cols: vec![1..2], frames: 2, stride: 1 };
+        assert!(one.mirror(&frame).expect_err("3 not kept").contains("does not keep"));
     }
 
     #[test]

@@ -85,6 +85,26 @@ impl Mirror {
     pub fn new(map: &MirrorMap) -> Result<Self, RlError> {
         Ok(Self { obs: SignedPerm::new(&map.obs)?, act: SignedPerm::new(&map.act)? })
     }
+
+    /// The checked reflection `env` declares, for the config key `knob` that asked for it: an
+    /// env without one, an invalid one, or one whose widths are not the env's is a config error
+    /// naming `knob`.
+    pub fn of_env<E: crate::VecEnv>(env: &E, knob: &str) -> Result<Self, RlError> {
+        let declared = env
+            .mirror()
+            .ok_or_else(|| RlError::Config(format!("`{knob}`: this env has no mirror symmetry")))?;
+        let map = Self::new(&declared)
+            .map_err(|e| RlError::Config(format!("`{knob}`: the env's reflection is invalid: {e}")))?;
+        let (o, a) = (env.obs_dim(), env.act_dim());
+        if map.obs.len() != o || map.act.len() != a {
+            return Err(RlError::Config(format!(
+                "`{knob}`: the env's reflection maps {}/{} values, the env has {o}/{a}",
+                map.obs.len(),
+                map.act.len()
+            )));
+        }
+        Ok(map)
+    }
 }
 
 #[cfg(test)]

@@ -137,20 +137,7 @@ impl OffPolicyTrainer {
     ) -> Result<Self, OffPolicyInitError<E::Error>> {
         let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
         let mirror = if cfg.mirror {
-            let declared = env
-                .mirror()
-                .ok_or_else(|| RlError::Config("`replay.mirror`: this env has no mirror symmetry".into()))?;
-            let map = Mirror::new(&declared).map_err(|e| {
-                RlError::Config(format!("`replay.mirror`: the env's reflection is invalid: {e}"))
-            })?;
-            if map.obs.len() != o || map.act.len() != a {
-                return Err(RlError::Config(format!(
-                    "`replay.mirror`: the env's reflection maps {}/{} values, the env has {o}/{a}",
-                    map.obs.len(),
-                    map.act.len()
-                ))
-                .into());
-            }
+            let map = Mirror::of_env(env, "replay.mirror")?;
             Some(MirrorScratch { map, obs: vec![0.0; o], act: vec![0.0; a], next: vec![0.0; o] })
         } else {
             None

@@ -170,6 +170,10 @@ fn mirror_without_an_env_reflection_is_a_config_error() {
     let replay = ReplayConfig { mirror: true, ..Default::default() };
     let e = OffPolicyTrainer::new(replay, &mut Asymmetric(Pendulum::new(1)), 1).expect_err("no mirror");
     assert!(e.to_string().contains("replay.mirror"), "{e}");
+    use hexapod_rl::dagger::{DaggerConfig, DaggerTrainer};
+    let dagger = DaggerConfig { mirror: true, ..Default::default() };
+    let e = DaggerTrainer::new(dagger, &mut Asymmetric(Pendulum::new(1)), 3, 1).expect_err("no mirror");
+    assert!(e.to_string().contains("dagger.mirror"), "{e}");
 }
 
 #[test]

@@ -127,15 +127,14 @@ impl hexapod_rl::VecEnv for RlEnv {
     }
 
     fn mirror(&self) -> Option<hexapod_rl::MirrorMap> {
-        use hexapod_env::mirror::{joint_mirror, obs_mirror};
-        // Neither the window nor the steering entries have a reflection yet.
-        if !self.stacks.is_empty() || self.inner.act_dim() != 18 {
-            return None;
+        use hexapod_env::mirror::{action_mirror, obs_mirror};
+        let mut obs = obs_mirror(self.inner.first().layout())?;
+        if let Some(stack) = self.stacks.first() {
+            let d = obs.len();
+            let window = stack.config().mirror(&obs).ok()?;
+            obs.extend(window.into_iter().map(|(i, g)| (d + i, g)));
         }
-        Some(hexapod_rl::MirrorMap {
-            obs: obs_mirror(self.inner.first().layout()),
-            act: joint_mirror().to_vec(),
-        })
+        Some(hexapod_rl::MirrorMap { obs, act: action_mirror(self.inner.act_dim())? })
     }
 
     fn reset(&mut self, seed: u64, obs_out: &mut [f32]) -> Result<(), EnvError> {

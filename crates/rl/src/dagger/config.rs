@@ -34,6 +34,10 @@ pub struct DaggerConfig {
     /// walk, not the privileged teacher's. The student's action there is what it learns from
     /// the other states. Default 0: every state is labelled.
     pub unlabelled_to_m: f64,
+    /// Also store the left–right mirror image of every labelled state, with the mirrored label
+    /// and the same near flag (default false; see [`crate::mirror`]). Needs an env with
+    /// [`crate::VecEnv::mirror`]; the aggregate then fills twice as fast.
+    pub mirror: bool,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
     /// Minibatch size \[labelled states\] (default 256).
@@ -61,6 +65,7 @@ impl Default for DaggerConfig {
             near_m: 0.8,
             near_weight: 1.0,
             unlabelled_to_m: 0.0,
+            mirror: false,
             lr: 5e-4,
             batch_size: 256,
             buffer_size: 200_000,

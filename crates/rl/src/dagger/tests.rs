@@ -196,6 +196,39 @@ fn the_student_learns_the_teacher_on_its_own_states() {
     assert!(after < 0.01 && after < before / 5.0, "gap {before} → {after}");
 }
 
+/// A teacher that always pushes one way: its mirrored label pushes the other.
+struct Biased;
+
+impl Policy for Biased {
+    fn act_deterministic(&mut self, _obs: &[f32], n: usize, out: &mut [f32]) {
+        out[..n].fill(0.6);
+    }
+}
+
+impl Labeller for Biased {}
+
+/// With `mirror` every state is stored twice, the second time reflected with the reflected
+/// label: a one-sided teacher's labels then cancel (the student's mean action near 0, not 0.6).
+#[test]
+fn mirrored_states_join_the_aggregate_with_mirrored_labels() {
+    let mean_action = |mirror: bool| {
+        let c = DaggerConfig { mirror, ..cfg() };
+        let (mut env, mut s) = (Pendulum::new(2), student(c.clone()));
+        let mut tr = DaggerTrainer::new(c, &mut env, 3, 7).expect("reset");
+        let flow = tr.run(&mut s, &mut Biased, &mut env, 600, &mut |_| ControlFlow::Continue(()));
+        assert!(flow.expect("run").is_continue());
+        let mut obs = vec![0.0; 6];
+        Pendulum::new(2).reset(5, &mut obs).expect("reset");
+        let mut out = [0.0; 2];
+        s.act_deterministic(&obs, 2, &mut out);
+        (tr.aggregate_len(), (out[0] + out[1]) / 2.0)
+    };
+    let ((plain_len, plain), (mirrored_len, mirrored)) = (mean_action(false), mean_action(true));
+    assert_eq!((plain_len, mirrored_len), (1_200, 2_400));
+    assert!((plain - 0.6).abs() < 0.1, "the plain student follows the teacher: {plain}");
+    assert!(mirrored.abs() < 0.25, "mirrored labels cancel: {mirrored}");
+}
+
 #[test]
 fn same_seed_same_student() {
     let (a, b) = (train(cfg(), 400), train(cfg(), 400));

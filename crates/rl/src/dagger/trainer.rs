@@ -14,7 +14,8 @@ use super::config::DaggerConfig;
 use super::loss::teacher_share;
 use crate::env::{StepBatch, VecEnv};
 use crate::loop_time::{timed, LoopTime};
-use crate::offpolicy::{Policy, TrainEvent};
+use crate::mirror::Mirror;
+use crate::offpolicy::{OffPolicyInitError, Policy, TrainEvent};
 
 /// The labelling side of a DAgger run: a policy over the rows that can say which of its last
 /// call's rows a near teacher labelled (`dagger.near_weight` weighs those in the loss).
@@ -53,20 +54,39 @@ pub struct DaggerTrainer {
     step: StepBatch,
     batch: Batch,
     weights: Vec<f32>,
+    mirror: Option<Mirrored>,
+}
+
+/// The env's reflection and room for one reflected state and label.
+#[derive(Clone, Debug)]
+struct Mirrored {
+    map: Mirror,
+    row: Vec<f32>,
+    label: Vec<f32>,
 }
 
 impl DaggerTrainer {
     /// Resets `env` with `seed`; the teacher reads the first `frame_dim` columns of each row.
+    /// With `cfg.mirror` the env's reflection is taken now (an env without a valid one is a
+    /// config error naming `dagger.mirror`).
     pub fn new<E: VecEnv>(
         cfg: DaggerConfig,
         env: &mut E,
         frame_dim: usize,
         seed: u64,
-    ) -> Result<Self, E::Error> {
+    ) -> Result<Self, OffPolicyInitError<E::Error>> {
         let (n, o, a) = (env.num_envs(), env.obs_dim(), env.act_dim());
         let frame_dim = frame_dim.min(o);
+        let mirror = match cfg.mirror {
+            true => Some(Mirrored {
+                map: Mirror::of_env(env, "dagger.mirror")?,
+                row: vec![0.0; o],
+                label: vec![0.0; a],
+            }),
+            false => None,
+        };
         let mut obs = vec![0.0; n * o];
-        env.reset(seed, &mut obs)?;
+        env.reset(seed, &mut obs).map_err(OffPolicyInitError::Env)?;
         Ok(Self {
             aggregate: Aggregate::new(cfg.buffer_size, o, a),
             cfg,
@@ -81,6 +101,7 @@ impl DaggerTrainer {
             step: StepBatch::new(n, o),
             batch: Batch::default(),
             weights: vec![],
+            mirror,
         })
     }
 
@@ -103,12 +124,7 @@ impl DaggerTrainer {
             let mut time = self.time;
             let beta = teacher_share(self.env_steps, self.cfg.learning_starts, self.cfg.teacher_decay_steps);
             timed(&mut time.act_s, || self.choose_actions(student, teacher, (n, o, a), beta));
-            timed(&mut time.store_s, || {
-                for i in (0..n).filter(|&i| !teacher.unlabelled(i)) {
-                    let (row, label) = (&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
-                    self.aggregate.push(row, label, teacher.labelled_near(i));
-                }
-            });
+            timed(&mut time.store_s, || self.store(teacher, (n, o, a)));
             timed(&mut time.env_s, || env.step(&self.act, &mut self.step))?;
             self.obs.copy_from_slice(&self.step.obs);
             self.env_steps += n as u64;
@@ -125,6 +141,20 @@ impl DaggerTrainer {
             }
         }
         Ok(ControlFlow::Continue(()))
+    }
+
+    /// Stores every labelled row with its label (and, with `mirror`, their reflections).
+    fn store(&mut self, teacher: &dyn Labeller, (n, o, a): (usize, usize, usize)) {
+        for i in (0..n).filter(|&i| !teacher.unlabelled(i)) {
+            let (row, label) = (&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
+            let near = teacher.labelled_near(i);
+            self.aggregate.push(row, label, near);
+            if let Some(m) = &mut self.mirror {
+                m.map.obs.apply(row, &mut m.row);
+                m.map.act.apply(label, &mut m.label);
+                self.aggregate.push(&m.row, &m.label, near);
+            }
+        }
     }
 
     /// The teacher's labels of the current rows, and the executed actions: each env's row is
