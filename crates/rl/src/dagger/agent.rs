@@ -134,6 +134,7 @@ impl Dagger {
         let threads = std::mem::replace(&mut self.threads, Threads::single());
         let loss = threads.install(|| {
             let loss = self.loss_grad(rows, target, weights);
+            decay_weights(&mut self.actor.params, self.cfg.lr * self.cfg.weight_decay);
             self.actor_opt.step(&mut self.actor.params, &self.grads);
             loss
         });
@@ -161,6 +162,14 @@ impl Dagger {
             extra,
             history,
         )
+    }
+}
+
+/// Decoupled weight decay (AdamW, Loshchilov & Hutter 2019, PyTorch's order: before the Adam
+/// step): `θ ← (1 − lr·λ) θ`, here `rate` = lr·λ; nothing at 0.
+fn decay_weights(params: &mut [f32], rate: f32) {
+    if rate > 0.0 {
+        params.iter_mut().for_each(|p| *p *= 1.0 - rate);
     }
 }
 

@@ -40,6 +40,10 @@ pub struct DaggerConfig {
     pub mirror: bool,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
+    /// Decoupled weight decay λ of the student's Adam steps (AdamW: every weight shrinks by
+    /// `lr·λ` per step before it; default 0: none). Against the gap between the student's error
+    /// on the stored states and on the new ones it meets.
+    pub weight_decay: f32,
     /// Minibatch size \[labelled states\] (default 256).
     pub batch_size: usize,
     /// States kept in the aggregate; the oldest are overwritten once it is full \[states\]
@@ -67,6 +71,7 @@ impl Default for DaggerConfig {
             unlabelled_to_m: 0.0,
             mirror: false,
             lr: 5e-4,
+            weight_decay: 0.0,
             batch_size: 256,
             buffer_size: 200_000,
             learning_starts: 5_000,
@@ -86,6 +91,7 @@ impl DaggerConfig {
             crate::check_range("dagger.unlabelled_to_m", self.unlabelled_to_m, self.near_m, 3.0)?;
         }
         crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
+        crate::check_range("dagger.weight_decay", self.weight_decay.into(), 0.0, 1.0)?;
         crate::check_range("dagger.batch_size", self.batch_size as f64, 1.0, f64::MAX)?;
         crate::check_range("dagger.buffer_size", self.buffer_size as f64, 1.0, f64::MAX)?;
         crate::check_range("dagger.updates_per_step", self.updates_per_step as f64, 1.0, 64.0)

@@ -229,6 +229,20 @@ fn mirrored_states_join_the_aggregate_with_mirrored_labels() {
     assert!(mirrored.abs() < 0.25, "mirrored labels cancel: {mirrored}");
 }
 
+/// Weight decay shrinks the student's weights (AdamW: by lr·λ per step on top of the fit), and
+/// leaves it able to learn the teacher.
+#[test]
+fn weight_decay_shrinks_the_weights_and_still_learns() {
+    let norm = |s: &Dagger| s.actor.params.iter().map(|p| p * p).sum::<f32>().sqrt();
+    let (plain, decayed) = (train(cfg(), 1_500), train(DaggerConfig { weight_decay: 0.5, ..cfg() }, 1_500));
+    assert!(norm(&decayed) < 0.95 * norm(&plain), "|θ| {} vs {}", norm(&decayed), norm(&plain));
+    let mut decayed = decayed;
+    let (mut untrained, after) = (student(cfg()), gap(&mut decayed));
+    assert!(after < gap(&mut untrained) / 5.0, "gap {after}");
+    let e = Dagger::new(DaggerConfig { weight_decay: -1.0, ..cfg() }, ActorArch::default(), None, 3, 1, 1);
+    assert!(e.expect_err("refused").to_string().contains("dagger.weight_decay"));
+}
+
 #[test]
 fn same_seed_same_student() {
     let (a, b) = (train(cfg(), 400), train(cfg(), 400));
