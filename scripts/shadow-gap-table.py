@@ -6,7 +6,9 @@ scripts/shadow-gap.sh folders.
 OUT holds avoid-pit.gap.json and mixed.gap.json (the `shadow_gap` line that `hexapod eval
 --controller handover --shadow` prints). Cells: the mean squared gap per action dimension
 between the student's action and the near teacher's (the imitation loss's measure), over the
-steps whose obstacle edge lies in the band, both tasks together; steps in brackets.
+steps whose obstacle edge lies in the band, both tasks together, then the same over the three
+steering entries alone (turn, stride, body height; 0 from files written before they were logged);
+steps in brackets.
 """
 import json
 import sys
@@ -36,7 +38,8 @@ def main(args):
         for k in range(len(BANDS)):
             steps = sum(x["steps"][k] for x in g)
             total = sum(x["sum"][k] for x in g)
-            cells.append(f"{total / steps:.3f} ({steps})" if steps else "– (0)")
+            steer = sum(x.get("steer_sum", [0.0] * len(BANDS))[k] for x in g)
+            cells.append(f"{total / steps:.3f} / {steer / steps:.3f} ({steps})" if steps else "– (0)")
         print(f"| {label} | " + " | ".join(cells) + " |")
 
 

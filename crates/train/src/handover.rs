@@ -42,20 +42,37 @@ pub struct ShadowGap {
     pub steps: Vec<u64>,
     /// Sum of the per-step gaps in each band (divide by `steps` for the mean).
     pub sum: Vec<f64>,
+    /// The same sums over the steering entries alone (turn, stride, body height: the action's
+    /// entries from the 19th on), each step's gap the mean over those; zeros without steering.
+    pub steer_sum: Vec<f64>,
 }
 
 const BANDS_M: [f32; 5] = [0.0, 0.2, 0.4, 0.8, 3.0];
+/// Joint residuals at the head of every action; steering entries follow.
+const JOINTS: usize = 18;
 
 impl ShadowGap {
     fn new() -> Self {
-        Self { upper_m: BANDS_M.to_vec(), steps: vec![0; BANDS_M.len()], sum: vec![0.0; BANDS_M.len()] }
+        let zeros = vec![0.0; BANDS_M.len()];
+        Self {
+            upper_m: BANDS_M.to_vec(),
+            steps: vec![0; BANDS_M.len()],
+            sum: zeros.clone(),
+            steer_sum: zeros,
+        }
     }
 
     fn add(&mut self, distance: f32, a: &[f32], b: &[f32]) {
         let Some(k) = BANDS_M.iter().position(|&u| distance <= u) else { return };
-        let g: f32 = a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f32>() / a.len().max(1) as f32;
+        let mean_sq = |x: &[f32], y: &[f32]| -> f64 {
+            let s: f32 = x.iter().zip(y).map(|(p, q)| (p - q) * (p - q)).sum();
+            f64::from(s / x.len().max(1) as f32)
+        };
         self.steps[k] += 1;
-        self.sum[k] += f64::from(g);
+        self.sum[k] += mean_sq(a, b);
+        if a.len() > JOINTS {
+            self.steer_sum[k] += mean_sq(&a[JOINTS..], &b[JOINTS..]);
+        }
     }
 }
 

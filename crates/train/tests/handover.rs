@@ -59,9 +59,17 @@ fn the_handover_is_the_near_policy_by_an_obstacle_and_the_far_one_elsewhere() {
     let steps: u64 = shadow.gap.steps.iter().sum();
     assert!(steps > 0 && steps == shadow.near_steps, "{:?}", shadow.gap);
     assert!(shadow.gap.sum.iter().sum::<f64>() > 0.0, "two policies apart");
+    // The 3 steering entries' mean gap is part of the 21 entries' mean: at most 7 times it.
+    let g = &shadow.gap;
+    assert!(g.steer_sum.iter().sum::<f64>() > 0.0, "the steering entries differ too: {g:?}");
+    assert!(g.steer_sum.iter().zip(&g.sum).all(|(s, a)| *s <= 7.0 * a + 1e-9), "{g:?}");
     let mut itself = HandoverController::new(load(&a), load(&a), 3.0).expect("same rows").shadow();
     returns(env, TaskKind::AvoidPit, &mut itself);
-    assert!(itself.near_steps > 0 && itself.gap.sum.iter().all(|&g| g == 0.0), "{:?}", itself.gap);
+    assert!(
+        itself.near_steps > 0 && itself.gap.sum.iter().chain(&itself.gap.steer_sum).all(|&g| g == 0.0),
+        "{:?}",
+        itself.gap
+    );
     let walk = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../policies/walk/policy.safetensors");
     let e = HandoverController::new(load(&a), load(&walk), 0.8).err().expect("other rows");
     assert!(e.contains("other rows"), "{e}");
