@@ -38,6 +38,11 @@ pub struct DaggerConfig {
     /// and the same near flag (default false; see [`crate::mirror`]). Needs an env with
     /// [`crate::VecEnv::mirror`]; the aggregate then fills twice as fast.
     pub mirror: bool,
+    /// With `mirror`: reflect the states that `near_teacher` labelled too (default true).
+    /// False keeps the near labels as that teacher gave them and reflects the far ones alone:
+    /// a near teacher that turns one way more often than the other would, reflected, also be
+    /// taught its own reaction's mirror image, which it never executed.
+    pub mirror_near: bool,
     /// Adam learning rate of the student (default 5e-4).
     pub lr: f32,
     /// Decoupled weight decay λ of the student's Adam steps (AdamW: every weight shrinks by
@@ -70,6 +75,7 @@ impl Default for DaggerConfig {
             near_weight: 1.0,
             unlabelled_to_m: 0.0,
             mirror: false,
+            mirror_near: true,
             lr: 5e-4,
             weight_decay: 0.0,
             batch_size: 256,
@@ -89,6 +95,11 @@ impl DaggerConfig {
         crate::check_range("dagger.near_weight", self.near_weight.into(), 0.0, 100.0)?;
         if self.unlabelled_to_m != 0.0 {
             crate::check_range("dagger.unlabelled_to_m", self.unlabelled_to_m, self.near_m, 3.0)?;
+        }
+        if !self.mirror_near && !self.mirror {
+            return Err(crate::RlError::Config(
+                "dagger.mirror_near = false needs dagger.mirror = true".into(),
+            ));
         }
         crate::check_range("dagger.lr", self.lr.into(), 0.0, 1.0)?;
         crate::check_range("dagger.weight_decay", self.weight_decay.into(), 0.0, 1.0)?;

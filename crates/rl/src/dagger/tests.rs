@@ -207,26 +207,55 @@ impl Policy for Biased {
 
 impl Labeller for Biased {}
 
+/// 600 env steps of DAgger under `c` from `teacher`: the aggregate's size and the student's
+/// mean action on a fixed state.
+fn learn_for_600(c: DaggerConfig, teacher: &mut dyn Labeller) -> (usize, f32) {
+    let (mut env, mut s) = (Pendulum::new(2), student(c.clone()));
+    let mut tr = DaggerTrainer::new(c, &mut env, 3, 7).expect("reset");
+    let flow = tr.run(&mut s, teacher, &mut env, 600, &mut |_| ControlFlow::Continue(()));
+    assert!(flow.expect("run").is_continue());
+    let mut obs = vec![0.0; 6];
+    Pendulum::new(2).reset(5, &mut obs).expect("reset");
+    let mut out = [0.0; 2];
+    s.act_deterministic(&obs, 2, &mut out);
+    (tr.aggregate_len(), (out[0] + out[1]) / 2.0)
+}
+
 /// With `mirror` every state is stored twice, the second time reflected with the reflected
 /// label: a one-sided teacher's labels then cancel (the student's mean action near 0, not 0.6).
 #[test]
 fn mirrored_states_join_the_aggregate_with_mirrored_labels() {
-    let mean_action = |mirror: bool| {
-        let c = DaggerConfig { mirror, ..cfg() };
-        let (mut env, mut s) = (Pendulum::new(2), student(c.clone()));
-        let mut tr = DaggerTrainer::new(c, &mut env, 3, 7).expect("reset");
-        let flow = tr.run(&mut s, &mut Biased, &mut env, 600, &mut |_| ControlFlow::Continue(()));
-        assert!(flow.expect("run").is_continue());
-        let mut obs = vec![0.0; 6];
-        Pendulum::new(2).reset(5, &mut obs).expect("reset");
-        let mut out = [0.0; 2];
-        s.act_deterministic(&obs, 2, &mut out);
-        (tr.aggregate_len(), (out[0] + out[1]) / 2.0)
-    };
+    let mean_action = |mirror: bool| learn_for_600(DaggerConfig { mirror, ..cfg() }, &mut Biased);
     let ((plain_len, plain), (mirrored_len, mirrored)) = (mean_action(false), mean_action(true));
     assert_eq!((plain_len, mirrored_len), (1_200, 2_400));
     assert!((plain - 0.6).abs() < 0.1, "the plain student follows the teacher: {plain}");
     assert!(mirrored.abs() < 0.25, "mirrored labels cancel: {mirrored}");
+}
+
+/// The same one-sided teacher, every row labelled as near: with `mirror_near` false no
+/// reflection is stored and the student keeps the teacher's side.
+#[test]
+fn mirror_near_false_leaves_the_near_labels_unreflected() {
+    struct NearBiased;
+    impl Policy for NearBiased {
+        fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
+            Biased.act_deterministic(obs, n, out);
+        }
+    }
+    impl Labeller for NearBiased {
+        fn labelled_near(&self, _i: usize) -> bool {
+            true
+        }
+    }
+    let run = |mirror_near: bool| {
+        learn_for_600(DaggerConfig { mirror: true, mirror_near, ..cfg() }, &mut NearBiased)
+    };
+    let ((kept_len, kept), (all_len, all)) = (run(false), run(true));
+    assert_eq!((kept_len, all_len), (1_200, 2_400));
+    assert!((kept - 0.6).abs() < 0.1, "near labels unreflected: {kept}");
+    assert!(all.abs() < 0.25, "near labels reflected cancel: {all}");
+    let bad = DaggerConfig { mirror_near: false, ..cfg() };
+    assert!(bad.validate().is_err_and(|e| e.to_string().contains("dagger.mirror_near")));
 }
 
 /// Weight decay shrinks the student's weights (AdamW: by lr·λ per step on top of the fit), and

@@ -143,13 +143,14 @@ impl DaggerTrainer {
         Ok(ControlFlow::Continue(()))
     }
 
-    /// Stores every labelled row with its label (and, with `mirror`, their reflections).
+    /// Stores every labelled row with its label (and, with `mirror`, their reflections: the near
+    /// rows' too unless `mirror_near` is false).
     fn store(&mut self, teacher: &dyn Labeller, (n, o, a): (usize, usize, usize)) {
         for i in (0..n).filter(|&i| !teacher.unlabelled(i)) {
             let (row, label) = (&self.obs[i * o..(i + 1) * o], &self.teacher_act[i * a..(i + 1) * a]);
             let near = teacher.labelled_near(i);
             self.aggregate.push(row, label, near);
-            if let Some(m) = &mut self.mirror {
+            if let Some(m) = self.mirror.as_mut().filter(|_| self.cfg.mirror_near || !near) {
                 m.map.obs.apply(row, &mut m.row);
                 m.map.act.apply(label, &mut m.label);
                 self.aggregate.push(&m.row, &m.label, near);
