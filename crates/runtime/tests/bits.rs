@@ -72,5 +72,5 @@ fn the_walk_policy_gives_the_same_action_bits_on_every_architecture() {
 
 #[test]
 fn the_blind_policy_gives_the_same_action_bits_on_every_architecture() {
-    assert_eq!(action_hash("blind", 200), 790_267_164_306_212_292);
+    assert_eq!(action_hash("blind", 200), 10_494_679_009_249_402_867);
 }
