@@ -57,7 +57,9 @@ fn trained(cfg: &TrainConfig, tag: &str) -> Vec<u8> {
 
 #[test]
 fn sac_and_dagger_store_the_blind_rows_reflected() {
+    // The recipe stores reflections by default; the plain run turns them off.
     let mut sac = common::quick_blind(300, 100, 300);
+    sac.sac.replay.mirror = false;
     let plain = trained(&sac, "sac-plain");
     sac.sac.replay.mirror = true;
     assert_ne!(trained(&sac, "sac-mirror"), plain, "reflected transitions change the learner");
