@@ -24,19 +24,32 @@ impl Policy for Teacher {
 
 impl Labeller for Teacher {}
 
-/// The same controller, declining to label any state.
-struct Silent;
+/// A teacher whose every row carries the same flags: left unlabelled, or labelled as near.
+struct Marked<P> {
+    policy: P,
+    near: bool,
+    unlabelled: bool,
+}
 
-impl Policy for Silent {
+impl<P: Policy> Policy for Marked<P> {
     fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
-        Teacher.act_deterministic(obs, n, out);
+        self.policy.act_deterministic(obs, n, out);
     }
 }
 
-impl Labeller for Silent {
-    fn unlabelled(&self, _i: usize) -> bool {
-        true
+impl<P: Policy> Labeller for Marked<P> {
+    fn labelled_near(&self, _i: usize) -> bool {
+        self.near
     }
+
+    fn unlabelled(&self, _i: usize) -> bool {
+        self.unlabelled
+    }
+}
+
+/// The same controller, declining to label any state.
+fn silent() -> Marked<Teacher> {
+    Marked { policy: Teacher, near: false, unlabelled: true }
 }
 
 #[test]
@@ -44,7 +57,7 @@ fn states_left_unlabelled_are_not_stored_and_give_no_update() {
     let mut env = Pendulum::new(2);
     let mut s = student(cfg());
     let mut tr = DaggerTrainer::new(cfg(), &mut env, 3, 7).expect("reset");
-    let flow = tr.run(&mut s, &mut Silent, &mut env, 300, &mut |_| ControlFlow::Continue(())).expect("run");
+    let flow = tr.run(&mut s, &mut silent(), &mut env, 300, &mut |_| ControlFlow::Continue(())).expect("run");
     assert!(flow.is_continue());
     assert_eq!((tr.aggregate_len(), tr.updates, tr.env_steps), (0, 0, 600));
 }
@@ -236,19 +249,9 @@ fn mirrored_states_join_the_aggregate_with_mirrored_labels() {
 /// reflection is stored and the student keeps the teacher's side.
 #[test]
 fn mirror_near_false_leaves_the_near_labels_unreflected() {
-    struct NearBiased;
-    impl Policy for NearBiased {
-        fn act_deterministic(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
-            Biased.act_deterministic(obs, n, out);
-        }
-    }
-    impl Labeller for NearBiased {
-        fn labelled_near(&self, _i: usize) -> bool {
-            true
-        }
-    }
     let run = |mirror_near: bool| {
-        learn_for_600(DaggerConfig { mirror: true, mirror_near, ..cfg() }, &mut NearBiased)
+        let mut near = Marked { policy: Biased, near: true, unlabelled: false };
+        learn_for_600(DaggerConfig { mirror: true, mirror_near, ..cfg() }, &mut near)
     };
     let ((kept_len, kept), (all_len, all)) = (run(false), run(true));
     assert_eq!((kept_len, all_len), (1_200, 2_400));
