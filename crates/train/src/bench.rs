@@ -116,7 +116,7 @@ fn time_training(
     steps: u64,
     overlap: bool,
 ) -> Result<f64, TrainError> {
-    if let Learner::Sac(_, tr) = learner {
+    if let Learner::Sac(_, tr, _) = learner {
         tr.cfg.overlap_env_step = overlap;
     }
     let (s0, t0) = (learner.env_steps(), Instant::now());
@@ -134,7 +134,7 @@ fn one_round(
     let train = time_training(learner, env, steps, configured)?;
     let du = (learner.updates() - u0).max(1);
     let overlapped = time_training(learner, env, steps, true)?;
-    let Learner::Sac(sac, tr) = learner else { unreachable!("bench_train checked the algorithm") };
+    let Learner::Sac(sac, tr, _) = learner else { unreachable!("bench_train checked the algorithm") };
     tr.cfg.overlap_env_step = configured;
     let (o, a, n) = (env.obs_dim(), env.act_dim(), env.num_envs());
     let mut batch = Batch::new(tr.cfg.batch_size.max(1), o, a);

@@ -118,6 +118,9 @@ pub struct TrainConfig {
     pub ppo: PpoConfig,
     /// DAgger settings (used when algo = dagger; the student is the `blind` actor).
     pub dagger: DaggerConfig,
+    /// Guided exploration near obstacles (used when algo = sac; `crate::guide`). Default: no
+    /// guide.
+    pub guide: crate::guide::GuideConfig,
 }
 
 impl Default for TrainConfig {
@@ -145,6 +148,7 @@ impl Default for TrainConfig {
             td3: Td3Config::default(),
             ppo: PpoConfig::default(),
             dagger: DaggerConfig::default(),
+            guide: crate::guide::GuideConfig::default(),
         }
     }
 }
@@ -197,6 +201,10 @@ impl TrainConfig {
             if self.dagger.teacher.is_none() {
                 return Err("`algo = \"dagger\"` needs `dagger.teacher`, the teacher's policy file".into());
             }
+        }
+        self.guide.validate()?;
+        if self.guide.policy.is_some() && self.algo != Algo::Sac {
+            return Err("`guide.policy` steers SAC's exploration: it needs `algo = \"sac\"`".into());
         }
         if self.policy_average >= 2 && !self.keep_checkpoint_policies {
             return Err("`policy_average` averages the kept checkpoint policies: set `keep_checkpoint_policies = true`".into());

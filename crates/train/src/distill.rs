@@ -18,10 +18,6 @@ use crate::TrainError;
 /// The student, its loop and the teacher.
 pub type Parts = (Box<Dagger>, Box<DaggerTrainer>, Box<Teacher>);
 
-fn refused(path: &Path, reason: String) -> TrainError {
-    refused_as("dagger.teacher", path, reason)
-}
-
 fn refused_as(key: &str, path: &Path, reason: String) -> TrainError {
     TrainError::Config { path: path.to_path_buf(), reason: format!("{key}: {reason}") }
 }
@@ -46,16 +42,28 @@ fn misfit(
 /// `[env.obs]` (`obs`, this run's) as it was trained on, the same action width. Errors name the
 /// file and `dagger.teacher`.
 pub fn load_teacher(path: &Path, env: &RlEnv, obs: &ObsConfig) -> Result<ExportedPolicy, TrainError> {
-    let teacher = ExportedPolicy::load(path)?;
-    if teacher.meta.history.is_some() {
-        return Err(refused(
+    load_frame_policy("dagger.teacher", path, env, obs)
+}
+
+/// [`load_teacher`]'s checks for any policy that reads the frame alone; errors name the file
+/// and `key`.
+pub fn load_frame_policy(
+    key: &str,
+    path: &Path,
+    env: &RlEnv,
+    obs: &ObsConfig,
+) -> Result<ExportedPolicy, TrainError> {
+    let policy = ExportedPolicy::load(path)?;
+    if policy.meta.history.is_some() {
+        return Err(refused_as(
+            key,
             path,
-            "the teacher keeps a window of past frames; it must read the frame alone".into(),
+            "it keeps a window of past frames; it must read the frame alone".into(),
         ));
     }
-    match misfit(&teacher, env.inner().obs_dim(), env, obs)? {
-        Some(why) => Err(refused(path, why)),
-        None => Ok(teacher),
+    match misfit(&policy, env.inner().obs_dim(), env, obs)? {
+        Some(why) => Err(refused_as(key, path, why)),
+        None => Ok(policy),
     }
 }
 

@@ -209,6 +209,9 @@ pub fn train(
             let t = Instant::now();
             checkpoint(cfg, &learner, &files, &state, &mut log, &extra)?;
             since.checkpoint_s += t.elapsed().as_secs_f64();
+            if let Some(g) = learner.guided_steps() {
+                log.event(json!({"event": "guide", "env_steps": steps, "guided_steps": g}))?;
+            }
         }
     }
     state.stopped = learner.env_steps() < cfg.total_steps;

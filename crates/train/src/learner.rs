@@ -13,6 +13,8 @@ use hexapod_rl::{
 use crate::adapter::RlEnv;
 use crate::blind::BlindActor;
 use crate::config::{ActorChoice, Algo, TrainConfig};
+use crate::guide::{Guide, Guided};
+use crate::teacher::ObstacleCols;
 use crate::TrainError;
 
 /// Scalars of one update, by name (from the learner's losses struct).
@@ -29,14 +31,30 @@ fn scalars(v: &impl serde::Serialize) -> Scalars {
 
 /// A learner and its loop state.
 pub enum Learner {
-    /// SAC.
-    Sac(Box<Sac>, Box<OffPolicyTrainer>),
+    /// SAC, with the guide of its exploration (`[guide]`) if any.
+    Sac(Box<Sac>, Box<OffPolicyTrainer>, Option<Box<Guide>>),
     /// TD3.
     Td3(Box<Td3>, Box<OffPolicyTrainer>),
     /// PPO.
     Ppo(Box<Ppo>, Box<PpoTrainer>),
     /// DAgger: the blind student, its loop, the teacher.
     Dagger(Box<hexapod_rl::Dagger>, Box<hexapod_rl::DaggerTrainer>, Box<crate::teacher::Teacher>),
+}
+
+/// The guide of `cfg`'s exploration on `env`'s frame, if `guide.policy` names one (its draws
+/// derive from `cfg.seed`, not the reset seed, so a resumed run draws alike); errors name the
+/// file and `guide.policy`.
+fn guide_of(cfg: &TrainConfig, env: &RlEnv) -> Result<Option<Guide>, TrainError> {
+    let Some(path) = cfg.guide.policy.as_ref() else { return Ok(None) };
+    cfg.guide.validate().map_err(|reason| TrainError::Config { path: path.clone(), reason })?;
+    let policy = crate::distill::load_frame_policy("guide.policy", path, env, &cfg.env.obs)?;
+    let Some(cols) = ObstacleCols::of(env.inner().first().layout()) else {
+        return Err(TrainError::Config {
+            path: path.clone(),
+            reason: "guide.policy: the guide acts near obstacles; the frame needs the obstacle slice: set `env.obs.privileged`".into(),
+        });
+    };
+    Ok(Some(Guide::new(policy, cols, cfg.guide.clone(), cfg.seed ^ 0x0067_7569_6465)))
 }
 
 fn actor_for(choice: ActorChoice, own: &ActorArch, layout: &ObsLayout) -> ActorArch {
@@ -72,8 +90,9 @@ impl Learner {
                     sc.critic_cols = Some(b.critic_cols.clone());
                     sc.history = b.history.clone();
                 }
+                let guide = guide_of(cfg, env)?.map(Box::new);
                 let trainer = OffPolicyTrainer::new(sc.replay.clone(), env, seed)?;
-                Learner::Sac(Box::new(Sac::new(sc, o, a, t)?), Box::new(trainer))
+                Learner::Sac(Box::new(Sac::new(sc, o, a, t)?), Box::new(trainer), guide)
             }
             Algo::Td3 => {
                 let tc = Td3Config {
@@ -100,7 +119,7 @@ impl Learner {
     /// Env transitions so far.
     pub fn env_steps(&self) -> u64 {
         match self {
-            Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.env_steps,
+            Learner::Sac(_, tr, _) | Learner::Td3(_, tr) => tr.env_steps,
             Learner::Ppo(_, tr) => tr.env_steps,
             Learner::Dagger(_, tr, _) => tr.env_steps,
         }
@@ -110,16 +129,25 @@ impl Learner {
     /// whose loop is not split.
     pub fn loop_time(&self) -> Option<hexapod_rl::LoopTime> {
         match self {
-            Learner::Sac(_, tr) | Learner::Td3(_, tr) => Some(tr.time),
+            Learner::Sac(_, tr, _) | Learner::Td3(_, tr) => Some(tr.time),
             Learner::Dagger(_, tr, _) => Some(tr.time),
             Learner::Ppo(..) => None,
+        }
+    }
+
+    /// Env steps the guide of a SAC run has driven since this learner was built (`None`
+    /// without a guide).
+    pub fn guided_steps(&self) -> Option<u64> {
+        match self {
+            Learner::Sac(_, _, Some(g)) => Some(g.guided_steps()),
+            _ => None,
         }
     }
 
     /// Gradient steps (SAC/TD3) or iterations (PPO) so far.
     pub fn updates(&self) -> u64 {
         match self {
-            Learner::Sac(_, tr) | Learner::Td3(_, tr) => tr.updates,
+            Learner::Sac(_, tr, _) | Learner::Td3(_, tr) => tr.updates,
             Learner::Ppo(_, tr) => tr.iterations,
             Learner::Dagger(_, tr, _) => tr.updates,
         }
@@ -150,7 +178,11 @@ impl Learner {
             };
         }
         Ok(match self {
-            Learner::Sac(a, tr) => tr.run(a.as_mut(), env, env_steps.div_ceil(n), hook!())?,
+            Learner::Sac(a, tr, None) => tr.run(a.as_mut(), env, env_steps.div_ceil(n), hook!())?,
+            Learner::Sac(a, tr, Some(g)) => {
+                let mut guided = Guided { agent: a.as_mut(), guide: g.as_mut(), env_steps: tr.env_steps };
+                tr.run(&mut guided, env, env_steps.div_ceil(n), hook!())?
+            }
             Learner::Td3(a, tr) => tr.run(a.as_mut(), env, env_steps.div_ceil(n), hook!())?,
             Learner::Ppo(p, tr) => {
                 let per_iter = (p.cfg.num_steps as u64 * n).max(1);
@@ -165,7 +197,7 @@ impl Learner {
     /// The deterministic policy (for evaluation).
     pub fn policy(&mut self) -> &mut dyn Policy {
         match self {
-            Learner::Sac(a, _) => a.as_mut(),
+            Learner::Sac(a, ..) => a.as_mut(),
             Learner::Td3(a, _) => a.as_mut(),
             Learner::Ppo(p, _) => p.as_mut(),
             Learner::Dagger(s, ..) => s.as_mut(),
@@ -181,7 +213,7 @@ impl Learner {
     ) -> Result<(), TrainError> {
         let meta = meta.into_iter().collect();
         match self {
-            Learner::Sac(a, tr) => save_off(path, a.as_ref(), tr, with_replay, meta),
+            Learner::Sac(a, tr, _) => save_off(path, a.as_ref(), tr, with_replay, meta),
             Learner::Td3(a, tr) => save_off(path, a.as_ref(), tr, with_replay, meta),
             Learner::Ppo(p, tr) => {
                 Ok(checkpoint::save(path, &[p.as_ref() as &dyn Checkpoint, tr.as_ref()], meta)?)
@@ -195,7 +227,7 @@ impl Learner {
     /// Restore from a checkpoint written by [`Learner::save`]; returns its metadata.
     pub fn load(&mut self, path: &Path, with_replay: bool) -> Result<Vec<(String, String)>, TrainError> {
         let meta = match self {
-            Learner::Sac(a, tr) => load_off(path, a.as_mut(), tr, with_replay)?,
+            Learner::Sac(a, tr, _) => load_off(path, a.as_mut(), tr, with_replay)?,
             Learner::Td3(a, tr) => load_off(path, a.as_mut(), tr, with_replay)?,
             Learner::Ppo(p, tr) => {
                 checkpoint::load(path, &mut [p.as_mut() as &mut dyn Checkpoint, tr.as_mut()])?
@@ -210,7 +242,7 @@ impl Learner {
     /// Restore only the agent (networks, optimiser, temperature) from another run's checkpoint.
     pub fn load_agent(&mut self, path: &Path) -> Result<(), TrainError> {
         let agent: &mut dyn Checkpoint = match self {
-            Learner::Sac(a, _) => a.as_mut(),
+            Learner::Sac(a, ..) => a.as_mut(),
             Learner::Td3(a, _) => a.as_mut(),
             Learner::Ppo(p, _) => p.as_mut(),
             Learner::Dagger(s, ..) => s.as_mut(),
@@ -227,7 +259,7 @@ impl Learner {
         obs: &hexapod_env::config::ObsConfig,
     ) -> Result<(), TrainError> {
         match self {
-            Learner::Sac(a, _) => crate::init_actor::apply(a, init, env, obs),
+            Learner::Sac(a, ..) => crate::init_actor::apply(a, init, env, obs),
             Learner::Dagger(s, ..) => crate::init_actor::apply_dagger(s, init, env, obs),
             _ => Err(TrainError::Config {
                 path: init.policy.clone(),
@@ -239,7 +271,7 @@ impl Learner {
     /// Export the actor alone with `extra` metadata (action mapping, obs layout).
     pub fn export(&self, path: &Path, extra: serde_json::Value) -> Result<(), TrainError> {
         match self {
-            Learner::Sac(a, _) => a.export_policy(path, extra)?,
+            Learner::Sac(a, ..) => a.export_policy(path, extra)?,
             Learner::Td3(a, _) => a.export_policy(path, extra)?,
             Learner::Ppo(p, _) => p.export_policy(path, extra)?,
             Learner::Dagger(s, ..) => s.export_policy(path, extra)?,

@@ -11,6 +11,7 @@ pub mod distill;
 pub mod driver;
 pub mod evaluate;
 pub mod frame_check;
+pub mod guide;
 pub mod handover;
 pub mod init_actor;
 pub mod kept;
