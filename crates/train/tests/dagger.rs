@@ -97,13 +97,6 @@ fn a_teacher_that_does_not_fit_is_refused_by_file_and_key() {
     let _ = std::fs::remove_dir_all(t.parent().expect("run"));
 }
 
-/// The column where `policy`'s frame holds the obstacle slice (its recorded layout).
-fn obstacle_start(policy: &ExportedPolicy) -> usize {
-    let slices = policy.meta.extra["obs_layout"]["slices"].as_array().expect("layout");
-    let s = slices.iter().find(|s| s["name"] == "obstacle").expect("obstacle slice");
-    s["range"]["start"].as_u64().expect("start") as usize
-}
-
 /// The split student's loss parts add up and its near rows are there; weighing them more trains
 /// another student from the same labels.
 fn near_rows_are_logged_apart_and_weighed(cfg: &TrainConfig, sd: &Path, wd: &Path) {
@@ -136,7 +129,7 @@ fn a_blind_near_teacher_labels_the_states_by_an_obstacle_and_must_share_the_wind
     let (mut far, mut nearp) =
         (ExportedPolicy::load(&t).expect("t"), ExportedPolicy::load(&near).expect("n"));
     let (row, frame, a) = (nearp.meta.obs_dim, far.meta.obs_dim, far.meta.act_dim);
-    let k = obstacle_start(&far);
+    let k = common::obstacle_start(&far);
     // Two rows alike but for the obstacle: a pit's rim 0.3 m ahead, then 2 m ahead.
     let mut rows: Vec<f32> = (0..2 * row).map(|i| ((i % 17) as f32 * 0.1 - 0.8).sin() * 0.5).collect();
     rows[k..k + 2].copy_from_slice(&[-1.0, 0.3]);

@@ -30,17 +30,11 @@ fn guide_policy(tag: &str) -> PathBuf {
     RunFiles::new(&d).policy_last
 }
 
-fn obstacle_start(policy: &ExportedPolicy) -> usize {
-    let slices = policy.meta.extra["obs_layout"]["slices"].as_array().expect("layout");
-    let s = slices.iter().find(|s| s["name"] == "obstacle").expect("obstacle slice");
-    s["range"]["start"].as_u64().expect("start") as usize
-}
-
 #[test]
 fn the_guide_drives_the_encounters_it_draws_and_nothing_else() {
     let p = guide_policy("a");
     let mut policy = ExportedPolicy::load(&p).expect("policy");
-    let (frame, a, k) = (policy.meta.obs_dim, policy.meta.act_dim, obstacle_start(&policy));
+    let (frame, a, k) = (policy.meta.obs_dim, policy.meta.act_dim, common::obstacle_start(&policy));
     // Rows wider than the frame, as the blind actor's (frame ‖ window): the guide reads the frame.
     let row = frame + 7;
     let mut rows: Vec<f32> = (0..3 * row).map(|i| ((i % 13) as f32 * 0.3).sin() * 0.5).collect();

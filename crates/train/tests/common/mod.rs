@@ -25,3 +25,11 @@ pub fn fresh_dir(prefix: &str, tag: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     d
 }
+
+/// The column where `policy`'s frame holds the obstacle slice (its recorded layout).
+#[allow(dead_code)] // used by the guide and DAgger tests, not by every test file
+pub fn obstacle_start(policy: &hexapod_rl::export::ExportedPolicy) -> usize {
+    let slices = policy.meta.extra["obs_layout"]["slices"].as_array().expect("layout");
+    let s = slices.iter().find(|s| s["name"] == "obstacle").expect("obstacle slice");
+    s["range"]["start"].as_u64().expect("start") as usize
+}
