@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use anyhow::{bail, Context, Result};
 use hexapod_train::driver::RunFiles;
-use hexapod_train::{train, RunSummary, TrainConfig};
+use hexapod_train::{train_staged, RunSummary, TrainConfig};
 
 use crate::overrides;
 
@@ -53,7 +53,7 @@ pub fn run(args: TrainArgs) -> Result<RunSummary> {
         _ => bail!("give --config FILE --out DIR, or --resume DIR"),
     };
     let stop = stop_flag()?;
-    let summary = train(&cfg, &dir, resume, &stop)?;
+    let summary = train_staged(&cfg, &dir, resume, &stop)?;
     eprintln!(
         "{} after {} env steps, {} updates, {:.0} s; run folder {}",
         if summary.stopped { "stopped" } else { "finished" },

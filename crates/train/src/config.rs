@@ -203,8 +203,11 @@ impl TrainConfig {
             }
         }
         self.guide.validate()?;
-        if self.guide.policy.is_some() && self.algo != Algo::Sac {
-            return Err("`guide.policy` steers SAC's exploration: it needs `algo = \"sac\"`".into());
+        if (self.guide.policy.is_some() || self.guide.teacher.is_some()) && self.algo != Algo::Sac {
+            return Err(
+                "`guide.policy` and `guide.teacher` steer SAC's exploration: they need `algo = \"sac\"`"
+                    .into(),
+            );
         }
         if self.policy_average >= 2 && !self.keep_checkpoint_policies {
             return Err("`policy_average` averages the kept checkpoint policies: set `keep_checkpoint_policies = true`".into());

@@ -108,7 +108,8 @@ impl TimeSplit {
     }
 }
 
-fn read_state(path: &Path) -> Result<RunSummary, TrainError> {
+/// The bookkeeping saved beside a run's checkpoint.
+pub(crate) fn read_state(path: &Path) -> Result<RunSummary, TrainError> {
     let text = std::fs::read_to_string(path).map_err(|e| TrainError::io(path, e))?;
     serde_json::from_str(&text).map_err(|e| TrainError::Config { path: path.into(), reason: e.to_string() })
 }

@@ -28,11 +28,15 @@ pub struct GuideConfig {
     /// An encounter lasts while the obstacle's edge lies within this distance of the torso
     /// \[m\]; whether the guide drives it is drawn when it begins. Default 0.5.
     pub near_m: f64,
+    /// Train the guide first, in `<run>/teacher` (`crate::staged`), instead of naming its file
+    /// in `policy`: the recipe in one command. Default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub teacher: Option<crate::staged::TeacherStage>,
 }
 
 impl Default for GuideConfig {
     fn default() -> Self {
-        Self { policy: None, share: 0.5, decay_steps: 200_000, near_m: 0.5 }
+        Self { policy: None, share: 0.5, decay_steps: 200_000, near_m: 0.5, teacher: None }
     }
 }
 
@@ -44,6 +48,14 @@ impl GuideConfig {
         }
         if !(self.near_m.is_finite() && self.near_m > 0.0) {
             return Err(format!("`guide.near_m` must be a positive distance in metres, got {}", self.near_m));
+        }
+        if let Some(t) = &self.teacher {
+            if self.policy.is_some() {
+                return Err(
+                    "`guide.teacher` trains the guide and `guide.policy` names one: give one of them".into(),
+                );
+            }
+            t.validate()?;
         }
         Ok(())
     }
@@ -192,5 +204,15 @@ mod tests {
         assert!(bad.validate().expect_err("refused").contains("guide.share"));
         let bad = GuideConfig { near_m: 0.0, ..GuideConfig::default() };
         assert!(bad.validate().expect_err("refused").contains("guide.near_m"));
+        let stage = crate::staged::TeacherStage::default();
+        let both = GuideConfig {
+            policy: Some("t.safetensors".into()),
+            teacher: Some(stage.clone()),
+            ..GuideConfig::default()
+        };
+        assert!(both.validate().expect_err("refused").contains("guide.teacher"));
+        let bad = crate::staged::TeacherStage { total_steps: 0, ..stage };
+        let bad = GuideConfig { teacher: Some(bad), ..GuideConfig::default() };
+        assert!(bad.validate().expect_err("refused").contains("guide.teacher.total_steps"));
     }
 }

@@ -18,10 +18,12 @@ pub mod kept;
 pub mod learner;
 pub mod runlog;
 pub mod sim_robot;
+pub mod staged;
 pub mod teacher;
 
 pub use config::{Algo, TrainConfig};
 pub use driver::{train, RunSummary};
+pub use staged::train_staged;
 
 use std::path::{Path, PathBuf};
 

@@ -44,7 +44,8 @@ fn the_guide_drives_the_encounters_it_draws_and_nothing_else() {
     let mut want = vec![0.0; a];
     policy.act_rows(&rows[..frame], 1, &mut want);
     let cols = ObstacleCols { kind: k, distance: k + 1 };
-    let cfg = GuideConfig { policy: Some(p.clone()), share: 1.0, decay_steps: 1000, near_m: 0.5 };
+    let cfg =
+        GuideConfig { policy: Some(p.clone()), share: 1.0, decay_steps: 1000, near_m: 0.5, teacher: None };
     let mut guide = Guide::new(ExportedPolicy::load(&p).expect("policy"), cols, cfg.clone(), 3);
     let mut out = vec![9.0; 3 * a];
     guide.overwrite(&rows, 3, &mut out, 0);
@@ -64,8 +65,13 @@ fn the_guide_drives_the_encounters_it_draws_and_nothing_else() {
 
 fn guided_cfg(policy: &Path) -> TrainConfig {
     let mut cfg = quick(300);
-    cfg.guide =
-        GuideConfig { policy: Some(policy.to_path_buf()), share: 1.0, decay_steps: 10_000, near_m: 5.0 };
+    cfg.guide = GuideConfig {
+        policy: Some(policy.to_path_buf()),
+        share: 1.0,
+        decay_steps: 10_000,
+        near_m: 5.0,
+        teacher: None,
+    };
     cfg
 }
 
