@@ -25,7 +25,9 @@ def labelled(args, what="DIR"):
     return runs
 
 
-SEED_SETS = ((["a", "b"], 160), (["c"], 400))
+# a/ + b/: seeds 10⁹ ×10 and 3·10⁹ ×30 per task; c/: 4·10⁹ ×100 (`--wide`); d/: 5·10⁹ ×100
+# (`--more`), for candidates the first two leave within one episode of each other.
+SEED_SETS = ((["a", "b"], 160), (["c"], 400), (["d"], 400))
 
 
 def validation_runs(args, doc):
