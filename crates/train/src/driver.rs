@@ -108,6 +108,17 @@ impl TimeSplit {
     }
 }
 
+/// A fresh start must not overwrite a run: an error naming `checkpoint` if it exists.
+pub(crate) fn refuse_checkpoint(checkpoint: &Path) -> Result<(), TrainError> {
+    if !checkpoint.exists() {
+        return Ok(());
+    }
+    Err(TrainError::Config {
+        path: checkpoint.to_path_buf(),
+        reason: "the run folder already holds a checkpoint: pass --resume, or choose another --out".into(),
+    })
+}
+
 /// The bookkeeping saved beside a run's checkpoint.
 pub(crate) fn read_state(path: &Path) -> Result<RunSummary, TrainError> {
     let text = std::fs::read_to_string(path).map_err(|e| TrainError::io(path, e))?;
@@ -154,12 +165,8 @@ pub fn train(
         }
     }
     std::fs::create_dir_all(dir).map_err(|e| TrainError::io(dir, e))?;
-    if !resume && files.checkpoint.exists() {
-        return Err(TrainError::Config {
-            path: files.checkpoint.clone(),
-            reason: "the run folder already holds a checkpoint: pass --resume, or choose another --out"
-                .into(),
-        });
+    if !resume {
+        refuse_checkpoint(&files.checkpoint)?;
     }
     let mut state = if resume { read_state(&files.state)? } else { RunSummary::default() };
     hexapod_eval::io::write_atomic(&files.config, cfg.to_toml()?.as_bytes())?;

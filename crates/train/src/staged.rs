@@ -11,7 +11,7 @@ use std::sync::atomic::AtomicBool;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{ActorChoice, TrainConfig};
-use crate::driver::{read_state, train, RunFiles, RunSummary};
+use crate::driver::{read_state, refuse_checkpoint, train, RunFiles, RunSummary};
 use crate::guide::GuideConfig;
 use crate::TrainError;
 
@@ -103,13 +103,9 @@ pub fn train_staged(
     let (files, tdir) = (RunFiles::new(dir), teacher_dir(dir));
     let tfiles = RunFiles::new(&tdir);
     if !resume {
-        if let Some(p) = [&files.checkpoint, &tfiles.checkpoint].into_iter().find(|p| p.exists()) {
-            return Err(TrainError::Config {
-                path: p.clone(),
-                reason: "the run folder already holds a checkpoint: pass --resume, or choose another --out"
-                    .into(),
-            });
-        }
+        // Both stages, before the first trains: the guided stage's own check comes too late.
+        refuse_checkpoint(&files.checkpoint)?;
+        refuse_checkpoint(&tfiles.checkpoint)?;
     }
     std::fs::create_dir_all(dir).map_err(|e| TrainError::io(dir, e))?;
     // Until the guided stage writes its own, `--resume` finds the staged config here.
