@@ -21,7 +21,8 @@
 use hexapod_sim::attitude::wrap_angle;
 use serde::{Deserialize, Serialize};
 
-/// Settings of the detour direction (`[env.detour]`, used with `velocity = "detour"`).
+/// Settings of the detour direction (`[env.detour]`: the way round with `velocity = "detour"`;
+/// in every mode but `horizontal`, when the `drift` and `cruise` terms stop charging).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DetourConfig {

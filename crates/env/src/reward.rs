@@ -57,15 +57,16 @@ pub struct RewardWeights {
     /// towards it, from the first cue the body can feel (the ground falling away), so that
     /// turning out of the ring pays at once.
     pub rim: f64,
-    /// Weight on the squared torso velocity across the goal's bearing while no felt obstacle
-    /// deflects the reference [s²/m²] (`velocity = "detour"` only; 0 in the other modes).
+    /// Weight on the squared torso velocity across the direction eq. 15 pays (the start heading
+    /// with `forward`, the goal's bearing with `goal` and `detour`) while no felt obstacle would
+    /// deflect the detour reference [s²/m²] (0 with `horizontal`).
     /// Default 0. A blind actor cannot tell bare ground from the approach to an obstacle, so a
     /// veer before anything is felt clears some obstacles at little cost under the small
     /// `lateral_velocity` weight a detour needs; this term charges that veer and leaves the
     /// detour itself free.
     pub drift: f64,
     /// Weight on standing still, max(0, 1 − |v_h|/v_tar) as `stall`, while no felt obstacle
-    /// deflects the reference [per step] (`velocity = "detour"` only; 0 in the other modes).
+    /// would deflect the detour reference [per step] (0 with `velocity = "horizontal"`).
     /// Default 0. Added to `stall` before anything is felt and not after, so a slow walk on
     /// ground that has given no cue costs more than slowing down in front of a felt pit.
     pub cruise: f64,
@@ -202,10 +203,10 @@ pub struct RewardInputs<'a> {
     pub v_horizontal: f64,
     /// The largest [`rim_proximity`] of any sole to any pit (0 without pits).
     pub rim: f64,
-    /// Torso velocity across the goal's bearing while no felt obstacle deflects the detour
-    /// reference, else 0 [m/s] (0 outside `velocity = "detour"`).
+    /// Torso velocity across the direction eq. 15 pays while no felt obstacle deflects the
+    /// detour reference, else 0 [m/s] (0 with `velocity = "horizontal"`).
     pub v_drift: f64,
-    /// No felt obstacle deflects the detour reference (false outside `velocity = "detour"`).
+    /// No felt obstacle deflects the detour reference (false with `velocity = "horizontal"`).
     pub cruising: bool,
     /// This step's normalised action.
     pub action: &'a [f32],

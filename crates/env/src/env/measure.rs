@@ -60,20 +60,21 @@ impl HexapodEnv {
         let [forward, lateral] = heading_vel;
         let pos = sim.torso_pos();
         // v of eq. 15, the heading eq. 16 is taken against, the lateral velocity, the drift, and
-        // whether nothing felt deflects the way (cruising).
+        // whether nothing felt deflects the way (cruising). Outside `detour` the drift runs
+        // across the direction eq. 15 pays, and only the reference's `deflected` flag is used.
+        let r = detour_reference([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
+        let unfelt = |across: f64| if r.deflected { (0.0, false) } else { (across, true) };
         let (v, heading_ref, lateral, (drift, cruising)) = match self.cfg.velocity {
-            VelocityMode::Forward => (forward, ep.yaw0, lateral, (0.0, false)),
+            VelocityMode::Forward => (forward, ep.yaw0, lateral, unfelt(lateral)),
             VelocityMode::Horizontal => (vx.hypot(vy), ep.yaw0, lateral, (0.0, false)),
             VelocityMode::Goal => {
                 let b = (ep.goal[1] - pos[1]).atan2(ep.goal[0] - pos[0]);
-                (vx * b.cos() + vy * b.sin(), b, lateral, (0.0, false))
+                (vx * b.cos() + vy * b.sin(), b, lateral, unfelt(vy * b.cos() - vx * b.sin()))
             }
             VelocityMode::Detour => {
-                let r = detour_reference([pos[0], pos[1]], ep.goal, self.discs(), &self.cfg.detour);
                 let (d, h) = (r.velocity, r.heading);
                 let across = vy * d[0] - vx * d[1];
-                let unfelt = if r.deflected { (0.0, false) } else { (across, true) };
-                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, unfelt)
+                (vx * d[0] + vy * d[1], h[1].atan2(h[0]), across, unfelt(across))
             }
         };
         let w_obstacle = self.cfg.reward.obstacle.unwrap_or_else(|| ep.task.default_obstacle_weight());
