@@ -12,7 +12,8 @@ side; one off the path's centre line by about a rim radius is grazed by the legs
 import csv
 import json
 import sys
-from pathlib import Path
+
+from blind_episodes import labelled
 
 LOOK_M = 0.9
 BANDS = [(0.0, 0.15), (0.15, 0.3), (0.3, 0.45), (0.45, float("inf"))]
@@ -46,13 +47,14 @@ def band_label(lo, hi):
 
 
 def main(args):
-    if not args or any("=" not in a for a in args):
+    if not args:
         sys.exit(__doc__)
+    runs = labelled(args)
     print("| policy | " + " | ".join(band_label(lo, hi) for lo, hi in BANDS) + " |")
     print("|---|" + "---:|" * len(BANDS))
-    for label, d in (a.split("=", 1) for a in args):
+    for label, d in runs:
         try:
-            met = pits_met(Path(d))
+            met = pits_met(d)
         except (OSError, ValueError, KeyError, IndexError) as e:
             sys.exit(f"{d}: {e}")
         cells = []

@@ -6,18 +6,18 @@
 #     candidates within one entry or fall episode of each other on the sets above
 # per task (walk, avoid-pit, avoid-slope, mixed); table: python3 scripts/blind-val-table.py LABEL=OUT ...
 set -euo pipefail
-wide=0
-if [ "${1:-}" = "--wide" ]; then wide=1; shift; elif [ "${1:-}" = "--more" ]; then wide=2; shift; fi
-out="${1:?usage: validate-blind.sh [--wide] OUT POLICY}"
+set_flag=""
+case "${1:-}" in --wide|--more) set_flag="$1"; shift ;; esac
+out="${1:?usage: validate-blind.sh [--wide|--more] OUT POLICY}"
 policy="${2:?policy file or folder}"
 [ -e "$policy" ] || { echo "validate-blind.sh: no policy at $policy" >&2; exit 2; }
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 export TASKS="walk avoid-pit avoid-slope mixed"
-if [ "$wide" = 1 ]; then
-  "$here/eval-tasks.sh" "$out/c" 4000000000 100 --policy "$policy"
-elif [ "$wide" = 2 ]; then
-  "$here/eval-tasks.sh" "$out/d" 5000000000 100 --policy "$policy"
-else
-  "$here/eval-tasks.sh" "$out/a" 1000000000 10 --policy "$policy"
-  "$here/eval-tasks.sh" "$out/b" 3000000000 30 --policy "$policy"
-fi
+case "$set_flag" in
+  --wide) "$here/eval-tasks.sh" "$out/c" 4000000000 100 --policy "$policy" ;;
+  --more) "$here/eval-tasks.sh" "$out/d" 5000000000 100 --policy "$policy" ;;
+  *)
+    "$here/eval-tasks.sh" "$out/a" 1000000000 10 --policy "$policy"
+    "$here/eval-tasks.sh" "$out/b" 3000000000 30 --policy "$policy"
+    ;;
+esac
