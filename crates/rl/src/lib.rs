@@ -48,6 +48,7 @@ pub mod average;
 pub mod bench;
 pub mod checkpoint;
 pub mod checksum;
+pub mod colored_noise;
 pub mod critic;
 pub mod dagger;
 pub mod env;

@@ -36,6 +36,9 @@ pub trait OffPolicyAgent {
     type Losses;
     /// Exploration actions for `n` rows of `obs` into `out` (`[n, act_dim]`, in `[-1, 1]`).
     fn act_explore(&mut self, obs: &[f32], n: usize, out: &mut [f32]);
+    /// Env `env` starts an episode after `env_steps` transitions (before its first
+    /// [`Self::act_explore`] row): exploration noise with memory begins afresh. Default: nothing.
+    fn episode_start(&mut self, _env: usize, _env_steps: u64) {}
     /// One gradient step on a minibatch.
     fn update(&mut self, batch: &Batch) -> Self::Losses;
     /// The learner's random generator (random warm-up actions, minibatch sampling).
@@ -214,6 +217,9 @@ impl OffPolicyTrainer {
     /// Uniform random actions before `learning_starts` (unless `warmup` gives the agent
     /// those steps too), the agent's exploration after.
     fn choose_actions<A: OffPolicyAgent>(&mut self, agent: &mut A, n: usize) {
+        for (i, _) in self.ep_len.iter().enumerate().filter(|(_, &len)| len == 0) {
+            agent.episode_start(i, self.env_steps);
+        }
         if self.env_steps < self.cfg.learning_starts && self.cfg.warmup == Warmup::Uniform {
             let rng = agent.rng();
             self.act.iter_mut().for_each(|v| *v = rng.gen_range(-1.0..1.0));

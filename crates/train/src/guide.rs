@@ -164,6 +164,10 @@ impl<A: OffPolicyAgent> OffPolicyAgent for Guided<'_, A> {
         self.env_steps += n as u64;
     }
 
+    fn episode_start(&mut self, env: usize, env_steps: u64) {
+        self.agent.episode_start(env, env_steps);
+    }
+
     fn update(&mut self, batch: &Batch) -> Self::Losses {
         self.agent.update(batch)
     }

@@ -9,6 +9,7 @@ use super::config::SacConfig;
 use super::head::{backward_rows, sample_rows, HeadRows};
 use super::update::{actor_objective, alpha_loss, bc_penalty_grad, bc_weight, soft_q_target};
 use crate::checkpoint::{Checkpoint, CheckpointError, TensorReader, TensorWriter};
+use crate::colored_noise::ColoredNoise;
 use crate::critic::{ActorQ, CriticLosses, TwinCritic};
 use crate::offpolicy::{OffPolicyAgent, Policy};
 use crate::replay::Batch;
@@ -109,6 +110,7 @@ pub struct Sac {
     act_cache: NetCache,
     pub(crate) s: Scratch,
     threads: Threads,
+    noise: Option<ColoredNoise>,
 }
 
 impl Sac {
@@ -137,6 +139,10 @@ impl Sac {
             actor,
             s,
             threads: Threads::new(threads)?,
+            noise: cfg
+                .exploration
+                .colored()
+                .then(|| ColoredNoise::new(cfg.exploration.clone(), act_dim, cfg.seed)),
             cfg,
         })
     }
@@ -278,7 +284,10 @@ impl Sac {
                 mean_action_row(h, o);
             } else {
                 let eps = &mut self.s.act_noise;
-                eps.iter_mut().for_each(|e| *e = StandardNormal.sample(&mut self.rng));
+                match self.noise.as_mut() {
+                    Some(noise) => noise.next(i, eps),
+                    None => eps.iter_mut().for_each(|e| *e = StandardNormal.sample(&mut self.rng)),
+                }
                 sample_row(h, eps, o);
             }
         }
@@ -290,6 +299,12 @@ impl OffPolicyAgent for Sac {
 
     fn act_explore(&mut self, obs: &[f32], n: usize, out: &mut [f32]) {
         self.act(obs, n, false, out);
+    }
+
+    fn episode_start(&mut self, env: usize, env_steps: u64) {
+        if let Some(noise) = self.noise.as_mut() {
+            noise.episode_start(env, env_steps);
+        }
     }
 
     fn update(&mut self, batch: &Batch) -> SacLosses {

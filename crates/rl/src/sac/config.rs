@@ -52,6 +52,8 @@ pub struct SacConfig {
     /// the exported policy so that it keeps the window itself. Default none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub history: Option<crate::history::HistoryConfig>,
+    /// The colour of the exploration noise ε in time (default white, the paper's SAC).
+    pub exploration: crate::colored_noise::ExplorationNoise,
     /// Seed of network init, exploration noise and minibatch sampling.
     pub seed: u64,
 }
@@ -74,6 +76,7 @@ impl Default for SacConfig {
             critic_hidden: paper_critic_hidden(),
             critic_cols: None,
             history: None,
+            exploration: Default::default(),
             seed: 1,
         }
     }
@@ -83,6 +86,7 @@ impl SacConfig {
     /// Rejects out-of-range values (named in the error).
     pub fn validate(&self) -> Result<(), crate::RlError> {
         self.replay.validate()?;
+        self.exploration.validate()?;
         crate::check_range("lr", self.lr.into(), 0.0, 1.0)?;
         crate::check_range("bc", self.bc.into(), 0.0, 1e6)?;
         crate::check_range("actor_lr", self.actor_lr.unwrap_or(self.lr).into(), 0.0, 1.0)?;
