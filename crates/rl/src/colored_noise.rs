@@ -140,7 +140,7 @@ impl ColoredNoise {
     /// Env `env` starts an episode after `env_steps` transitions: its next ε begin a fresh sequence.
     pub fn episode_start(&mut self, env: usize, env_steps: u64) {
         let row = self.row_mut(env);
-        (row.key, row.chunk, row.pos) = (env_steps, 0, usize::MAX);
+        (row.key, row.chunk) = (env_steps, 0);
         row.values.clear();
     }
 
