@@ -75,7 +75,11 @@ pub fn inverse_real_dft(re: &[f64], im: &[f64], t: usize, out: &mut [f64]) {
         let mut s = re[0];
         for k in 1..=half {
             let (sin, cos) = table[(k * n) % t];
-            s += if t.is_multiple_of(2) && k == half { re[k] * cos } else { 2.0 * (re[k] * cos - im[k] * sin) };
+            s += if t.is_multiple_of(2) && k == half {
+                re[k] * cos
+            } else {
+                2.0 * (re[k] * cos - im[k] * sin)
+            };
         }
         *y = s / t as f64;
     }
