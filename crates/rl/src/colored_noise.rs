@@ -27,7 +27,8 @@ pub struct ExplorationNoise {
     /// bit for bit). 1 is pink (Eberhard et al. 2023's default), 2 red. Range [0, 3].
     pub beta: f32,
     /// Length of one drawn sequence [control steps]; default 500 (a 10 s training episode at
-    /// 50 Hz). Each episode starts a fresh one; a longer episode draws the next. Range [2, 100 000].
+    /// 50 Hz). Each episode starts a fresh one; a longer episode draws the next. Range [2, 10 000]
+    /// (the inverse DFT is direct, O(T²) per action and sequence).
     pub sequence_steps: usize,
 }
 
@@ -46,7 +47,7 @@ impl ExplorationNoise {
     /// Rejects out-of-range values (named in the error).
     pub fn validate(&self) -> Result<(), crate::RlError> {
         crate::check_range("exploration.beta", self.beta.into(), 0.0, 3.0)?;
-        crate::check_range("exploration.sequence_steps", self.sequence_steps as f64, 2.0, 1e5)
+        crate::check_range("exploration.sequence_steps", self.sequence_steps as f64, 2.0, 1e4)
     }
 }
 
