@@ -169,14 +169,17 @@ impl ColoredNoise {
     }
 }
 
-/// One 64-bit seed from several (splitmix64 over the words).
+/// One 64-bit seed from several: each word folded in through SplitMix64's step.
 fn mix(words: [u64; 4]) -> u64 {
-    let mut h = 0x9E37_79B9_7F4A_7C15_u64;
-    for w in words {
-        h = (h ^ w).wrapping_add(0x9E37_79B9_7F4A_7C15);
-        h = (h ^ (h >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        h = (h ^ (h >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        h ^= h >> 31;
-    }
-    h
+    words.iter().fold(GOLDEN, |h, &w| splitmix64(h ^ w))
+}
+
+const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// SplitMix64: one step of its counter and its finaliser (decorrelates nearby integers).
+fn splitmix64(z: u64) -> u64 {
+    let z = z.wrapping_add(GOLDEN);
+    let z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    let z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
 }
