@@ -17,7 +17,9 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod activation;
+mod columns;
 pub mod conv;
+mod error;
 pub mod fastmath;
 pub mod gemm;
 pub mod mlp;

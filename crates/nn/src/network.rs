@@ -8,7 +8,9 @@
 //! branch input gradients into `∂L/∂x` (columns used by no branch get zero).
 
 use crate::activation::Activation;
+use crate::columns::{gather, gathered, scatter_add};
 use crate::conv::{Conv, ConvCache, ConvSpec};
+pub use crate::error::NetError;
 use crate::mlp::{Mlp, MlpCache};
 use rand::Rng;
 use std::ops::Range;
@@ -87,40 +89,6 @@ pub struct NetCache {
     concat_grad: Vec<f32>,
     branch_dx: Vec<Vec<f32>>,
     trunk: MlpCache,
-}
-
-/// Error building a network.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum NetError {
-    /// A branch column range lies outside the input.
-    #[error("branch {branch}: column range {start}..{end} outside input width {inp}")]
-    ColumnOutOfRange {
-        /// Branch index.
-        branch: usize,
-        /// Range start.
-        start: usize,
-        /// Range end.
-        end: usize,
-        /// Input width.
-        inp: usize,
-    },
-    /// A branch reads no column, or a width is zero.
-    #[error("empty branch or zero width in network spec")]
-    Empty,
-    /// A branch's convolution does not fit its gathered columns.
-    #[error("branch {branch}: convolution over {frames} frames × {channels} channels (kernel {kernel}) does not fit {width} columns")]
-    ConvShape {
-        /// Branch index.
-        branch: usize,
-        /// Frames.
-        frames: usize,
-        /// Channels per frame.
-        channels: usize,
-        /// Kernel length.
-        kernel: usize,
-        /// Gathered width.
-        width: usize,
-    },
 }
 
 fn sizes(inp: usize, hidden: &[usize], out: Option<usize>) -> Vec<usize> {
@@ -297,12 +265,15 @@ impl Network {
         };
         NetCache {
             batch,
-            branch_in: branches.iter().map(|b| vec![0.0; batch * gathered(b)]).collect(),
+            branch_in: branches.iter().map(|b| vec![0.0; batch * gathered(&b.cols)]).collect(),
             conv_caches: branches.iter().map(|b| b.conv.as_ref().map(|c| c.cache(batch))).collect(),
             branch_caches: branches.iter().map(|b| b.mlp.cache(batch)).collect(),
             concat: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
             concat_grad: vec![0.0; batch * if branches.is_empty() { 0 } else { trunk.in_dim() }],
-            branch_dx: branches.iter().map(|b| vec![0.0; batch * gathered(b).max(b.mlp.in_dim())]).collect(),
+            branch_dx: branches
+                .iter()
+                .map(|b| vec![0.0; batch * gathered(&b.cols).max(b.mlp.in_dim())])
+                .collect(),
             trunk: trunk.cache(batch),
         }
     }
@@ -409,35 +380,5 @@ impl NetCache {
     /// Maximum batch.
     pub fn batch(&self) -> usize {
         self.batch
-    }
-}
-
-/// Width of a branch's gathered columns.
-fn gathered(b: &Branch) -> usize {
-    b.cols.iter().map(|r| r.len()).sum()
-}
-
-/// `out[i, :] = concat_r x[i, r]` for the column ranges `cols`.
-fn gather(x: &[f32], d: usize, n: usize, cols: &[Range<usize>], out: &mut [f32]) {
-    let w: usize = cols.iter().map(|r| r.len()).sum();
-    for i in 0..n {
-        let mut j = 0;
-        for r in cols {
-            out[i * w + j..i * w + j + r.len()].copy_from_slice(&x[i * d + r.start..i * d + r.end]);
-            j += r.len();
-        }
-    }
-}
-
-/// `dx[i, r] += g[i, ·]` for the column ranges `cols` (inverse of [`gather`]).
-fn scatter_add(g: &[f32], d: usize, n: usize, cols: &[Range<usize>], dx: &mut [f32]) {
-    let w: usize = cols.iter().map(|r| r.len()).sum();
-    for i in 0..n {
-        let mut j = 0;
-        for r in cols {
-            let src = &g[i * w + j..i * w + j + r.len()];
-            dx[i * d + r.start..i * d + r.end].iter_mut().zip(src).for_each(|(a, b)| *a += b);
-            j += r.len();
-        }
     }
 }
