@@ -8,6 +8,7 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
+use hexapod_rl::colored_noise::ExplorationNoise;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{ActorChoice, TrainConfig};
@@ -30,6 +31,10 @@ pub struct TeacherStage {
     pub mirror: bool,
     /// The teacher run's `sac.replay.buffer_size` \[transitions\]. Default 300 000.
     pub buffer_size: usize,
+    /// The teacher run's `sac.exploration` (`[guide.teacher.exploration]`). Default white
+    /// noise, as the teacher command of `docs/blind.md`, whatever colour the guided stage's
+    /// `sac.exploration` gives its own acting (EXP-blind-48: pink student, white teacher).
+    pub exploration: ExplorationNoise,
 }
 
 impl Default for TeacherStage {
@@ -40,6 +45,7 @@ impl Default for TeacherStage {
             overlap_env_step: true,
             mirror: false,
             buffer_size: 300_000,
+            exploration: ExplorationNoise::default(),
         }
     }
 }
@@ -56,7 +62,7 @@ impl TeacherStage {
                 return Err(format!("`guide.teacher.{key}` must be positive"));
             }
         }
-        Ok(())
+        self.exploration.validate().map_err(|e| format!("`guide.teacher`: {e}"))
     }
 }
 
@@ -65,12 +71,14 @@ pub fn teacher_dir(run: &Path) -> std::path::PathBuf {
     run.join("teacher")
 }
 
-/// The teacher stage's config: `cfg` with the whole-frame actor, `stage`'s settings and no guide.
+/// The teacher stage's config: `cfg` with the whole-frame actor, `stage`'s settings (its own
+/// exploration noise among them) and no guide.
 pub fn teacher_config(cfg: &TrainConfig, stage: &TeacherStage) -> TrainConfig {
     let mut sac = cfg.sac.clone();
     sac.replay.overlap_env_step = stage.overlap_env_step;
     sac.replay.mirror = stage.mirror;
     sac.replay.buffer_size = stage.buffer_size;
+    sac.exploration = stage.exploration.clone();
     TrainConfig {
         actor: ActorChoice::Config,
         total_steps: stage.total_steps,

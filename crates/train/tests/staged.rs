@@ -70,3 +70,24 @@ fn a_run_stopped_in_the_teacher_stage_resumes_there() {
     assert!(bad.validate().is_err_and(|e| e.contains("guide.teacher")), "a stage and a file: refused");
     let _ = std::fs::remove_dir_all(d);
 }
+
+#[test]
+fn the_teacher_stage_explores_with_its_own_noise() {
+    // The guided stage's pink noise (EXP-blind-48) must not reach the teacher: the two-command
+    // form trains the teacher with white noise.
+    let mut cfg = staged_cfg();
+    cfg.sac.exploration.beta = 1.0;
+    let stage = cfg.guide.teacher.clone().expect("stage");
+    assert_eq!(teacher_config(&cfg, &stage).sac.exploration.beta, 0.0, "white by default");
+    let tdir = common::fresh_dir("staged", "noise");
+    assert_eq!(student_config(&cfg, &tdir).sac.exploration.beta, 1.0, "the student keeps its own");
+    let mut pink = stage.clone();
+    pink.exploration.beta = 2.0;
+    assert_eq!(teacher_config(&cfg, &pink).sac.exploration.beta, 2.0, "a stage may choose");
+    let parsed: TeacherStage = toml::from_str("[exploration]\nbeta = 1.0\n").expect("toml");
+    assert_eq!(parsed.exploration.beta, 1.0);
+    pink.exploration.beta = 5.0;
+    cfg.guide.teacher = Some(pink);
+    assert!(cfg.validate().is_err_and(|e| e.contains("guide.teacher") && e.contains("beta")), "out of range");
+    let _ = std::fs::remove_dir_all(tdir);
+}
