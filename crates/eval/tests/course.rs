@@ -36,6 +36,8 @@ fn hill_passed_around_then_pit_entered() {
     assert_eq!(rec.len(), 2);
     let (hill, pit) = (&rec[0], &rec[1]);
     assert_eq!((hill.kind.as_str(), pit.kind.as_str()), ("hill", "pit"));
+    // The disc the detour reference goes round: the base, the rim plus the approach ring.
+    assert_eq!((hill.footprint_radius_m, pit.footprint_radius_m), (0.35, 0.3 + 0.1));
     assert!(hill.passed && !hill.hill_climbed && hill.pit_entries == 0, "{hill:?}");
     assert!(!pit.passed && pit.pit_entries == 1 && !pit.hill_climbed, "{pit:?}");
     // Hill leg: |y| > 0.05 where exp(−u²) > 1/12, u = (x − 1)/0.35 = −√ln 12: x = 1 − 0.35·1.5763 = 0.4483.

@@ -20,6 +20,10 @@ pub struct ObstacleMetrics {
     pub kind: String,
     /// World (x, y) of its centre [m].
     pub centre_m: [f64; 2],
+    /// Radius of the disc it occupies [m]: a pit's rim plus its approach ring, a hill's base (the
+    /// disc the env's detour reference goes round). 0 in files written before it was recorded.
+    #[serde(default)]
+    pub footprint_radius_m: f64,
     /// Entry events into this pit (0 for a hill).
     pub pit_entries: u32,
     /// Whether the torso climbed this hill (false for a pit).
@@ -57,6 +61,10 @@ pub fn course_metrics(
         out.push(ObstacleMetrics {
             kind: if matches!(part, Obstacle::Pit { .. }) { "pit" } else { "hill" }.into(),
             centre_m: centre,
+            footprint_radius_m: match part {
+                Obstacle::Pit { rim_radius, approach_width, .. } => rim_radius + approach_width,
+                _ => radius,
+            },
             pit_entries: entries_of(trace, part),
             hill_climbed: climbed(trace, part, hill_climb_fraction),
             passed: passed(trace, part)?,
