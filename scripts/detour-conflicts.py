@@ -114,17 +114,19 @@ def entry_row(yaw0, trace, centre, radius):
 
 def main(argv):
     entries = []
-    print("| eval | episodes | deflected steps | conflict steps | episodes with a conflict | of those with a pit "
-          "entered | episodes with a pit entered |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| eval | episodes | closest footprints, edge to edge [m] | deflected steps | conflict steps | episodes "
+          "with a conflict | of those with a pit entered | episodes with a pit entered |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     for label, d in labelled(argv):
         episodes = json.loads((d / "eval.json").read_text())["episodes"]
         tot_def = tot_con = with_con = con_entry = entry = 0
+        gap = math.inf
         for k, e in enumerate(episodes):
             trace = d / ("trace.csv" if k == 0 else f"trace_{k}.csv")
             yaw0, rows = read_trace(trace)
             discs = discs_of(e["course"], trace)
             dfl, con = episode_counts(yaw0, rows, discs)
+            gap = min([gap] + [math.dist(a, b) - ra - rb for i, (a, ra) in enumerate(discs) for b, rb in discs[i + 1:]])
             for i, o in enumerate(e["course"]):
                 if o["kind"] == "pit" and int(o["pit_entries"]):
                     before = e["course"][i - 1]["kind"] if i else "start"
@@ -134,7 +136,7 @@ def main(argv):
             with_con += con > 0
             con_entry += con > 0 and entered
             entry += entered
-        print(f"| {label} | {len(episodes)} | {tot_def} | {tot_con} | {with_con} | {con_entry} | {entry} |")
+        print(f"| {label} | {len(episodes)} | {gap:.2f} | {tot_def} | {tot_con} | {with_con} | {con_entry} | {entry} |")
     print("\n| eval | episode | pit (place, after) | bearing off the heading when felt [rad] | yaw at entry [rad] "
           "| torso outside the footprint at entry [m] | felt → entry [s] |")
     print("|---|---:|---|---:|---:|---:|---:|")
