@@ -87,28 +87,31 @@ pub fn detour_reference(
     discs: impl IntoIterator<Item = Disc>,
     cfg: &DetourConfig,
 ) -> DetourReference {
-    let felt: Vec<Felt> = discs.into_iter().filter_map(|o| Felt::of(o, pos, cfg)).collect();
+    let felt = discs.into_iter().filter_map(|o| Felt::of(o, pos, cfg));
+    let to_goal = Ray::towards(pos, goal);
     if cfg.clear_felt {
-        return clear_reference(pos, goal, &felt, cfg);
+        return clear_reference(&to_goal, &felt.collect::<Vec<_>>(), cfg);
     }
-    let ray = Ray::towards(pos, goal);
-    let blocking = felt.iter().filter(|f| ray.blocked_by(f)).min_by(|a, b| a.d.total_cmp(&b.d));
-    match blocking {
-        Some(f) => f.round(f.tangent(ray.bearing), cfg),
-        None => ray.reference(),
-    }
+    // Every env step takes this path: no allocation.
+    nearest_rule(&to_goal, felt, cfg)
+}
+
+/// The default rule: round the nearest felt obstacle that blocks the way to the goal, on the
+/// side nearer the goal's bearing.
+fn nearest_rule(to_goal: &Ray, felt: impl IntoIterator<Item = Felt>, cfg: &DetourConfig) -> DetourReference {
+    let blocking = felt.into_iter().filter(|f| to_goal.blocked_by(f)).min_by(|a, b| a.d.total_cmp(&b.d));
+    blocking.map_or_else(|| to_goal.reference(), |f| f.round(f.tangent(to_goal.bearing), cfg))
 }
 
 /// The reference with `clear_felt`: among the goal's bearing and both tangents of every felt
 /// grown disc, the direction nearest the goal's bearing whose ray, as far as the goal, crosses
 /// no other felt grown disc; where every one does, the nearest felt blocking obstacle decides
 /// as without `clear_felt`.
-fn clear_reference(pos: [f64; 2], goal: [f64; 2], felt: &[Felt], cfg: &DetourConfig) -> DetourReference {
-    let to_goal = Ray::towards(pos, goal);
+fn clear_reference(to_goal: &Ray, felt: &[Felt], cfg: &DetourConfig) -> DetourReference {
     let clear = |ray: &Ray, own: Option<usize>| {
         felt.iter().enumerate().all(|(j, f)| Some(j) == own || !ray.blocked_by(f))
     };
-    if clear(&to_goal, None) {
+    if clear(to_goal, None) {
         return to_goal.reference();
     }
     let off = |a: f64| wrap_angle(a - to_goal.bearing).abs();
@@ -120,10 +123,7 @@ fn clear_reference(pos: [f64; 2], goal: [f64; 2], felt: &[Felt], cfg: &DetourCon
         .min_by(|a, b| off(a.1).total_cmp(&off(b.1)));
     match best {
         Some((i, dir, side)) => felt[i].round((dir, side), cfg),
-        None => {
-            let nearest = felt.iter().filter(|f| to_goal.blocked_by(f)).min_by(|a, b| a.d.total_cmp(&b.d));
-            nearest.map_or_else(|| to_goal.reference(), |f| f.round(f.tangent(to_goal.bearing), cfg))
-        }
+        None => nearest_rule(to_goal, felt.iter().copied(), cfg),
     }
 }
 
