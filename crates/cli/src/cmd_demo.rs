@@ -99,6 +99,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             perturb: Default::default(),
             handover: None,
             shadow: false,
+            terrain: vec![],
         };
         let blind_dir = d.policies.join(BLIND);
         if cmd_eval::policy_file(&blind_dir).is_ok() {

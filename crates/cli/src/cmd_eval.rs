@@ -12,6 +12,7 @@ use hexapod_replay::frames::BODIES_FILE;
 use hexapod_replay::model::body_names;
 use hexapod_replay::BodyFrames;
 use hexapod_rl::export::ExportedPolicy;
+use hexapod_terrain::{apply_overrides, TerrainSpec};
 use hexapod_train::evaluate::{
     evaluate_observed, Controller, PolicyController, PriorController, TripodController,
 };
@@ -48,6 +49,8 @@ pub struct EvalArgs {
     pub handover: Option<(PathBuf, f32)>,
     /// With `--controller handover`: the near policy only shadows (`--shadow`).
     pub shadow: bool,
+    /// `KEY=VALUE` overrides of the task's terrain (`--terrain-set`); empty: the task's own.
+    pub terrain: Vec<String>,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -108,6 +111,19 @@ pub struct ControllerArgs {
     pub handover: Option<(PathBuf, f32)>,
     /// For `handover`: the near policy's actions are only compared, not executed.
     pub shadow: bool,
+    /// `KEY=VALUE` overrides of the task's terrain (a diagnostic); empty: the task's own.
+    pub terrain: Vec<String>,
+}
+
+impl ControllerArgs {
+    /// The terrain of `task` with the overrides, or `None` (the task's own) without any.
+    fn terrain_of(&self, task: TaskKind) -> Result<Option<TerrainSpec>> {
+        if self.terrain.is_empty() {
+            return Ok(None);
+        }
+        let spec = apply_overrides(&task.default_terrain(), &self.terrain).context("--terrain-set")?;
+        Ok(Some(spec))
+    }
 }
 
 /// Build the env config and controller named by `c` for `task` and hand them to `f`; returns
@@ -122,7 +138,8 @@ pub fn with_controller<T>(
         "tripod" => {
             let params = crate::cmd_gait::preset(c.preset.as_deref().unwrap_or("fast"))?;
             let mut ctrl = TripodController::new(params);
-            let cfg = EnvConfig { task, randomize: c.perturb.clone(), ..EnvConfig::default() };
+            let (terrain, randomize) = (c.terrain_of(task)?, c.perturb.clone());
+            let cfg = EnvConfig { task, terrain, randomize, ..EnvConfig::default() };
             Ok((f(&cfg, &mut ctrl)?, None))
         }
         "reflex" => {
@@ -135,6 +152,7 @@ pub fn with_controller<T>(
             let cfg = EnvConfig {
                 task,
                 gait_prior: GaitPriorConfig { enabled: true, reflex: true, gait, ..Default::default() },
+                terrain: c.terrain_of(task)?,
                 randomize: c.perturb.clone(),
                 ..EnvConfig::default()
             };
@@ -161,8 +179,9 @@ pub fn with_controller<T>(
     }
 }
 
-/// The env a policy trained as in `path` meets on `task`: on another task than its own, that
-/// task's map and episode length.
+/// The env a policy trained as in `path` meets on `task`: the task's own terrain and episode
+/// length (with `--terrain-set`'s overrides), whatever the training drew from, so that every
+/// policy's figures on a task are measured on the same ground.
 fn policy_env_config(
     policy: &ExportedPolicy,
     path: &Path,
@@ -170,12 +189,8 @@ fn policy_env_config(
     c: &ControllerArgs,
 ) -> Result<EnvConfig> {
     let trained = env_config_of(policy, path)?;
-    let randomize = c.perturb.clone();
-    Ok(if trained.task == task {
-        EnvConfig { randomize, ..trained }
-    } else {
-        EnvConfig { task, terrain: None, episode_seconds: None, randomize, ..trained }
-    })
+    let (terrain, randomize) = (c.terrain_of(task)?, c.perturb.clone());
+    Ok(EnvConfig { task, terrain, episode_seconds: None, randomize, ..trained })
 }
 
 /// `--controller handover`: `--policy` drives, `--handover-to` within `--handover-m` of an
@@ -225,6 +240,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         perturb: a.perturb.clone(),
         handover: a.handover.clone(),
         shadow: a.shadow,
+        terrain: a.terrain.clone(),
     };
     let mut bodies: Option<BodyFrames> = None;
     let record = a.out_dir.is_some();
@@ -240,6 +256,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
     if let Some(label) = label {
         file.policy = label;
     }
+    file.terrain_overrides = a.terrain.clone();
     if let (Some(dir), "policy") = (&a.policy, a.controller.as_str()) {
         file.actor_inputs = actor_inputs(&ExportedPolicy::load(&policy_file(dir)?)?);
     }

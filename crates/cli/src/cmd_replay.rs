@@ -125,6 +125,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             perturb: Default::default(),
             handover: None,
             shadow: false,
+            terrain: vec![],
         })
         .collect();
     for c in &a.controllers {
@@ -138,6 +139,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             perturb: Default::default(),
             handover: None,
             shadow: false,
+            terrain: vec![],
         });
     }
     if specs.is_empty() && a.eval_dirs.is_empty() {

@@ -54,6 +54,10 @@ pub struct EvalCli {
     /// Domain randomisation: `deploy`, or KEY=VALUE of [env.randomize] (repeatable).
     #[arg(long = "perturb", value_name = "NAME|KEY=VALUE")]
     pub perturb: Vec<String>,
+    /// Override a parameter of the task's terrain, e.g. --terrain-set pit.approach_width_m=0.25
+    /// (repeatable; keys as for `hexapod terrain --set`): a diagnostic, recorded in the JSON.
+    #[arg(long = "terrain-set", value_name = "KEY=VALUE")]
+    pub terrain: Vec<String>,
 }
 
 impl EvalCli {
@@ -74,6 +78,7 @@ impl EvalCli {
             perturb,
             handover,
             shadow: self.shadow,
+            terrain: self.terrain,
         })
     }
 }

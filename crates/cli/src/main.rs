@@ -254,6 +254,7 @@ fn run(cli: Cli) -> Result<()> {
                 perturb: Default::default(),
                 handover: None,
                 shadow: false,
+                terrain: vec![],
             };
             print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }

@@ -115,6 +115,10 @@ pub struct EvalFile {
     /// controllers and for files written before it was recorded.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub actor_inputs: Vec<String>,
+    /// `KEY=VALUE` overrides of the task's terrain the episodes ran on (`hexapod eval
+    /// --terrain-set`); empty: the task's own terrain, the one every figure is reported on.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub terrain_overrides: Vec<String>,
     /// Per-key statistics over `episodes`.
     pub summary: Summary,
 }
@@ -138,6 +142,7 @@ impl EvalFile {
             episodes,
             obstacles: Vec::new(),
             actor_inputs: Vec::new(),
+            terrain_overrides: Vec::new(),
             summary,
         })
     }
