@@ -28,6 +28,11 @@ def main(path):
         diff = [y - x for x, y in pairs]
         print(f"correlation(onset, near edge) = {statistics.correlation(xs, ys):.2f} over {len(pairs)} episodes; "
               f"onset − edge = {statistics.mean(diff):+.2f} ± {statistics.stdev(diff):.2f} m")
+    # The eval's own figure (start frame, the rule of the course records), where the file has it.
+    before = [e["onset_before_edge_m"] for e in d["episodes"] if e.get("onset_before_edge_m") is not None]
+    if len(before) > 1:
+        print(f"onset_before_edge_m = {statistics.mean(before):.2f} ± {statistics.stdev(before):.2f} m "
+              f"over {len(before)} episodes")
 
 
 if __name__ == "__main__":

@@ -97,7 +97,26 @@ fn one_obstacle_keeps_its_single_obstacle_values() {
         assert!(single.course.is_none() && single.obstacles_passed.is_none(), "no course keys on avoid-pit");
         let json = serde_json::to_value(&single).expect("json");
         assert!(json.get("course").is_none() && json.get("obstacle_count").is_none(), "{json}");
+        // One onset figure: the single obstacle's equals its course record's.
+        let course = episode_metrics(&tr, &wrapped, Task::Mixed, &MetricParams::default()).expect("m");
+        let record = &course.course.as_ref().expect("records")[0];
+        assert_eq!(single.onset_before_edge_m, record.onset_before_edge_m);
+        assert_eq!(course.onset_before_edge_m, None, "a course has it per record");
     }
+}
+
+#[test]
+fn a_single_hills_onset_is_measured_back_from_its_base() {
+    let hill = Obstacle::Hill { centre: [1.0, 0.0], base_radius: 0.35, height: 0.25 };
+    let p = MetricParams::default();
+    let m = episode_metrics(&swerve(8.0), &hill, Task::AvoidSlope, &p).expect("metrics");
+    // The swerve strays 5 cm at x = 1 − 0.35·√ln 12 = 0.4483 (within one 8-mm step); the base's near edge
+    // is at x = 0.65.
+    let onset = m.evasion_onset_m.expect("swerved");
+    assert!((onset - (1.0 - 0.35 * 12f64.ln().sqrt())).abs() < 0.0081, "{onset}");
+    assert!((m.onset_before_edge_m.expect("onset") - (0.65 - onset)).abs() < 1e-12);
+    let walk = episode_metrics(&swerve(8.0), &Obstacle::None, Task::Walk, &p).expect("metrics");
+    assert_eq!(walk.onset_before_edge_m, None, "no obstacle, no edge");
 }
 
 #[test]

@@ -69,6 +69,12 @@ pub struct EpisodeMetrics {
     /// Along-heading distance where the path first leaves the start line by the evasion threshold [m]; null if
     /// never.
     pub evasion_onset_m: Option<f64>,
+    /// How far before the obstacle's near edge (centre − rim or base radius, along the start heading) that
+    /// onset lies [m], on a single pit or hill: the same rule as a course record's (so one figure measures the
+    /// blind-policy issue's "onset within 0.4 m of the edge" on every task); negative once past the edge;
+    /// null without an onset or a single obstacle (on a course, see each record).
+    #[serde(default)]
+    pub onset_before_edge_m: Option<f64>,
     /// Roll standard deviation [rad].
     pub roll_std_rad: f64,
     /// Pitch standard deviation [rad].
@@ -129,6 +135,7 @@ pub fn episode_metrics(
         lateral_deviation_max_m: lateral_deviation_max_m(trace),
         distance_m: distance_m(trace),
         evasion_onset_m: evasion_onset_m(trace, p.evasion_lateral_m),
+        onset_before_edge_m: onset_before_edge_m(trace, obstacle, p.evasion_lateral_m),
         roll_std_rad: roll_std_rad(trace),
         pitch_std_rad: pitch_std_rad(trace),
         vertical_std_mm: vertical_std_mm(trace),
@@ -148,6 +155,14 @@ pub fn episode_metrics(
     }
     m.success = success(task, &m, p);
     Ok(m)
+}
+
+/// The episode's evasion onset measured back from a single pit's or hill's near edge along the start heading
+/// [m]; `None` without an onset, on a course (its records carry one per obstacle) or on bare ground.
+pub fn onset_before_edge_m(trace: &Trace, obstacle: &Obstacle, lateral_m: f64) -> Option<f64> {
+    let (centre, radius) = obstacle.footprint()?;
+    let near_edge = trace.start_frame()?.to_local(centre)[0] - radius;
+    evasion_onset_m(trace, lateral_m).map(|a| near_edge - a)
 }
 
 /// The task's success rule:
