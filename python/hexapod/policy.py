@@ -84,7 +84,8 @@ class Policy:
         """The env configured as the policy was trained (observation layout, gait prior, control
         rate, ...), on ``task`` (default: its own); ``settings`` override keys as in
         ``HexapodEnv``. ``hexapod eval`` additionally sets ``termination.pit_entry = False`` and
-        ``obstacle_prob = 1`` (``EVAL_SETTINGS``)."""
+        ``obstacle_prob = 1``, and takes the task's own terrain and episode length
+        (``EVAL_SETTINGS``)."""
         t, table = self._settings(task)
         env = HexapodEnv(t, config=table, **settings)
         self._check(env.observation_space.shape[0])
@@ -109,6 +110,9 @@ class Policy:
 EVAL_SETTINGS: dict[str, Any] = {
     "termination.pit_entry": False,
     "obstacle_prob": 1.0,
+    # The task's own terrain and episode length, whatever the training drew from.
+    "terrain": None,
+    "episode_seconds": None,
     **{f"curriculum.{task}": 0.0 for task in ("walk", "avoid-pit", "avoid-slope", "mixed")},
 }
 """What ``hexapod eval`` changes in a policy's env config: every episode has its obstacle, an
