@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::obstacle::{beyond_along, climbed, entries_of, passed};
 use crate::obstacle::Obstacle;
-use crate::trace::Trace;
+use crate::trace::{StartFrame, Trace};
 
 /// What happened at one obstacle of a course; the objects of an episode's `course` list.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -57,7 +57,6 @@ pub fn course_metrics(
         let beyond = beyond_along(trace, part)?;
         let leg_end = local.iter().position(|p| p[0] > beyond).unwrap_or(local.len());
         let onset = leg_start.and_then(|s| first_stray(&local[s..leg_end.max(s)], evasion_lateral_m));
-        let near_edge = frame.to_local(centre)[0] - radius;
         out.push(ObstacleMetrics {
             kind: if matches!(part, Obstacle::Pit { .. }) { "pit" } else { "hill" }.into(),
             centre_m: centre,
@@ -69,11 +68,23 @@ pub fn course_metrics(
             hill_climbed: climbed(trace, part, hill_climb_fraction),
             passed: passed(trace, part)?,
             evasion_onset_m: onset,
-            onset_before_edge_m: onset.map(|a| near_edge - a),
+            onset_before_edge_m: before_edge(&frame, centre, radius, onset),
         });
         leg_start = (leg_end < local.len()).then_some(leg_end);
     }
     Some(out)
+}
+
+/// How far before the near edge of the footprint at `centre` with `radius` (along the start heading) the
+/// along-heading `onset` lies [m]: the rule of every onset-before-edge figure.
+pub(super) fn before_edge(
+    frame: &StartFrame,
+    centre: [f64; 2],
+    radius: f64,
+    onset: Option<f64>,
+) -> Option<f64> {
+    let near_edge = frame.to_local(centre)[0] - radius;
+    onset.map(|a| near_edge - a)
 }
 
 /// Along coordinate of the first point of `leg` more than `lateral_m` sideways of its first point.

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::course::{course_metrics, ObstacleMetrics};
+use super::course::{before_edge, course_metrics, ObstacleMetrics};
 use super::motion::*;
 use super::obstacle::{hill_climbed, passed_obstacle, pit_entries};
 use super::params::MetricParams;
@@ -126,6 +126,7 @@ pub fn episode_metrics(
         )));
     }
     let (first, last) = (&trace.rows[0], &trace.rows[trace.rows.len() - 1]);
+    let onset = evasion_onset_m(trace, p.evasion_lateral_m);
     let mut m = EpisodeMetrics {
         steps: trace.rows.len(),
         duration_s: last.t - first.t,
@@ -134,8 +135,8 @@ pub fn episode_metrics(
         time_to_target_s: time_to_target_s(trace, p.speed_band_mps, p.hold_s, p.speed_smoothing_s),
         lateral_deviation_max_m: lateral_deviation_max_m(trace),
         distance_m: distance_m(trace),
-        evasion_onset_m: evasion_onset_m(trace, p.evasion_lateral_m),
-        onset_before_edge_m: onset_before_edge_m(trace, obstacle, p.evasion_lateral_m),
+        evasion_onset_m: onset,
+        onset_before_edge_m: onset_before_edge_m(trace, obstacle, onset),
         roll_std_rad: roll_std_rad(trace),
         pitch_std_rad: pitch_std_rad(trace),
         vertical_std_mm: vertical_std_mm(trace),
@@ -157,12 +158,11 @@ pub fn episode_metrics(
     Ok(m)
 }
 
-/// The episode's evasion onset measured back from a single pit's or hill's near edge along the start heading
-/// [m]; `None` without an onset, on a course (its records carry one per obstacle) or on bare ground.
-pub fn onset_before_edge_m(trace: &Trace, obstacle: &Obstacle, lateral_m: f64) -> Option<f64> {
+/// The episode's evasion `onset` measured back from a single pit's or hill's near edge along the start
+/// heading [m]; `None` without an onset, on a course (its records carry one per obstacle) or on bare ground.
+fn onset_before_edge_m(trace: &Trace, obstacle: &Obstacle, onset: Option<f64>) -> Option<f64> {
     let (centre, radius) = obstacle.footprint()?;
-    let near_edge = trace.start_frame()?.to_local(centre)[0] - radius;
-    evasion_onset_m(trace, lateral_m).map(|a| near_edge - a)
+    before_edge(&trace.start_frame()?, centre, radius, onset)
 }
 
 /// The task's success rule:
