@@ -61,6 +61,13 @@ pub struct ObsConfig {
     /// Leg-odometry velocity estimate `lin_vel_est` (`crate::velocity_estimate`): what the robot
     /// can compute in place of the velocimeter. Off by default.
     pub velocity_estimate: crate::velocity_estimate::VelocityEstimateConfig,
+    /// Append the servos' tracking error `joint_err` (18, group "legs"): the joint targets last
+    /// sent minus the encoders' reading, times this scale [1/rad]. A position servo deflects in
+    /// proportion to its load (τ = kp·error at rest), so the error says which feet carry the body
+    /// — the blind stand-in for foot contacts, and an input of Lee et al. 2020's blind student.
+    /// Default none: no slice.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub joint_error_scale: Option<f64>,
 }
 
 impl Default for ObsConfig {
@@ -75,6 +82,7 @@ impl Default for ObsConfig {
             privileged: false,
             privileged_reach_m: None,
             velocity_estimate: Default::default(),
+            joint_error_scale: None,
         }
     }
 }
@@ -237,6 +245,7 @@ impl EnvConfig {
             ("obs.noise.joint_pos", n.joint_pos, 0.0, 1.0),
             ("obs.noise.joint_vel", n.joint_vel, 0.0, 10.0),
             ("detour.notice_m", self.detour.notice_m, 0.0, 2.0),
+            ("obs.joint_error_scale", self.obs.joint_error_scale.unwrap_or(1.0), 1e-3, 1000.0),
             ("obs.privileged_reach_m", self.obs.privileged_reach_m.unwrap_or(0.0), 0.0, 5.0),
             ("detour.clearance_m", self.detour.clearance_m, 0.0, 1.0),
             ("obs.velocity_estimate.tau_s", self.obs.velocity_estimate.tau_s, 0.001, 10.0),

@@ -345,10 +345,15 @@ impl HexapodEnv {
             joint_pos: sim.joint_angles(),
             joint_vel: sim.joint_velocities(),
             lin_vel_est: [0.0; 3],
+            joint_err: [0.0; 18],
         };
         p.joint_pos.iter_mut().zip(self.amap.neutral()).for_each(|(q, q0)| *q -= q0);
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
         self.rand.corrupt(&mut p, dt);
+        // From the encoders as read (noise and quantisation included): what the robot computes.
+        for (j, e) in p.joint_err.iter_mut().enumerate() {
+            *e = ep.prev_targets[j] - self.amap.neutral()[j] - p.joint_pos[j];
+        }
         if let Some(odo) = ep.odometry.as_mut() {
             p.lin_vel_est = odometry_step(odo, &self.spec, &p, self.amap.neutral(), self.gait.is_some(), dt);
         }

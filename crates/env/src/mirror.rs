@@ -60,7 +60,7 @@ pub fn obs_mirror(layout: &ObsLayout) -> Option<Vec<(usize, f32)>> {
             "position" | "lin_vel" | "lin_vel_est" => vec![(0, 1.0), (1, -1.0), (2, 1.0)],
             "orientation" => vec![(0, 1.0), (1, -1.0), (2, 1.0), (3, -1.0)],
             "ang_vel" => vec![(0, -1.0), (1, 1.0), (2, -1.0)],
-            "joint_pos" | "joint_vel" => joint_mirror().to_vec(),
+            "joint_pos" | "joint_vel" | "joint_err" => joint_mirror().to_vec(),
             "prev_action" => action_mirror(s.range.len())?,
             "gait_phase" => vec![(0, -1.0), (1, -1.0)],
             // The mode is symmetric; the detour's side and the heading error change sign.
@@ -94,9 +94,11 @@ mod tests {
             ..Default::default()
         };
         cfg.velocity_estimate.enabled = true;
+        cfg.joint_error_scale = Some(10.0);
         for act_dim in [18, 21] {
             let layout = ObsLayout::new(&cfg, true, true, act_dim);
             assert!(layout.get("lin_vel_est").is_some() && layout.get("obstacle").is_some());
+            assert!(layout.get("joint_err").is_some());
             let m = obs_mirror(&layout).expect("every slice reflects");
             assert_eq!(m.len(), layout.dim);
             for (i, &(s, g)) in m.iter().enumerate() {

@@ -10,6 +10,7 @@
 //! | `prev_action` | 18 | previous action (optional) | [−1, 1] |
 //! | `command` | 1 | target speed v_tar (optional) | m/s |
 //! | `lin_vel_est` | 3 | leg-odometry velocity estimate, torso frame (optional, `crate::velocity_estimate`) | m/s |
+//! | `joint_err` | 18 | joint targets last sent minus the encoders (optional, `joint_error_scale`) | rad × scale |
 //! | `gait_phase` | 2 | (sin 2πφ, cos 2πφ) of the gait prior's phase (only with the prior) | – |
 //! | `reflex` | 6 | the pit reflex's mode (one-hot: walk, back, turn, skirt), side (±1, 0), heading error (only with `gait_prior.reflex`) | –, rad |
 //! | `contacts`, `terrain_scan`, `obstacle` | 6, 15, 4 | privileged state for the critic (only with `privileged`; `crate::privileged`) | –, m, – |
@@ -64,6 +65,9 @@ impl ObsLayout {
         if cfg.velocity_estimate.enabled {
             parts.push(("lin_vel_est", 3, "torso"));
         }
+        if cfg.joint_error_scale.is_some() {
+            parts.push(("joint_err", 18, "legs"));
+        }
         if gait_phase {
             parts.push(("gait_phase", 2, "legs"));
         }
@@ -115,6 +119,9 @@ pub struct Proprio {
     pub joint_vel: [f64; 18],
     /// Leg-odometry velocity estimate, torso frame [m/s] (observed with `velocity_estimate`).
     pub lin_vel_est: [f64; 3],
+    /// Joint targets last sent minus the encoders' angles [rad] (observed with
+    /// `joint_error_scale`): the servos' tracking error.
+    pub joint_err: [f64; 18],
 }
 
 /// Write the observation of `p` into `out` (length `layout.dim`); `prior` is what the gait
@@ -151,6 +158,9 @@ pub fn write_obs(
     }
     if cfg.velocity_estimate.enabled {
         put(&mut p.lin_vel_est.iter().copied());
+    }
+    if let Some(scale) = cfg.joint_error_scale {
+        put(&mut p.joint_err.iter().map(|e| e * scale));
     }
     put(&mut prior.iter().copied());
     debug_assert_eq!(at, layout.dim);
@@ -202,5 +212,9 @@ mod tests {
         let e = ObsLayout::new(&cfg, true, false, 18);
         assert_eq!(e.dim, l.dim + 3);
         assert_eq!(e.get("lin_vel_est").map(|s| (s.range.clone(), s.group)), Some((68..71, "torso")));
+        cfg.joint_error_scale = Some(10.0);
+        let j = ObsLayout::new(&cfg, true, false, 18);
+        assert_eq!(j.get("joint_err").map(|s| (s.range.clone(), s.group)), Some((71..89, "legs")));
+        assert_eq!(j.get("gait_phase").map(|s| s.range.start), Some(89), "the gait's phase after it");
     }
 }

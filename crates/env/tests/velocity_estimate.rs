@@ -3,17 +3,13 @@
 
 use hexapod_env::randomize::RandomizeConfig;
 use hexapod_env::velocity_check::velocity_error;
-use hexapod_env::{EnvConfig, TaskKind};
+use hexapod_env::EnvConfig;
+
+mod common;
 
 /// The blind recipe's env (brisk tripod prior with steering), on bare perlin ground.
 fn env_config() -> EnvConfig {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/blind.toml"))
-        .expect("configs/blind.toml");
-    let table: toml::Table = toml::from_str(&text).expect("TOML");
-    let mut cfg: EnvConfig = table["env"].clone().try_into().expect("env table");
-    cfg.task = TaskKind::Walk;
-    cfg.curriculum = Default::default();
-    cfg
+    common::blind_walk_config()
 }
 
 #[test]

@@ -63,6 +63,16 @@ fn slice_bounds(env: &HexapodEnv, s: &Slice) -> Vec<(f64, f64)> {
                 })
                 .collect()
         }
+        // A target and a reading both lie in the joint's range (widened as for `joint_pos`).
+        "joint_err" => {
+            let spec = RobotSpec::jethexa();
+            let margin = 2.0 * JOINT_MARGIN + 6.0 * noise.joint_pos;
+            let scale = o.joint_error_scale.unwrap_or(1.0);
+            (0..n)
+                .map(|j| spec.ranges[j % 3].hi - spec.ranges[j % 3].lo + margin)
+                .map(|b| (-b * scale, b * scale))
+                .collect()
+        }
         // v_target: EnvConfig::validate keeps it in [0, 2] m/s.
         "command" => vec![(0.0, 2.0); n],
         // Mode one-hot (4), side (±1 or 0), heading error wrapped to [−π, π] [rad].
