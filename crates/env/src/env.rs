@@ -351,8 +351,11 @@ impl HexapodEnv {
         add_noise(&self.cfg.obs.noise, &mut p, &mut ep.rng);
         self.rand.corrupt(&mut p, dt);
         // From the encoders as read (noise and quantisation included): what the robot computes.
-        for (j, e) in p.joint_err.iter_mut().enumerate() {
-            *e = ep.prev_targets[j] - self.amap.neutral()[j] - p.joint_pos[j];
+        if self.cfg.obs.joint_error_scale.is_some() {
+            let neutral = self.amap.neutral();
+            for (j, e) in p.joint_err.iter_mut().enumerate() {
+                *e = ep.prev_targets[j] - neutral[j] - p.joint_pos[j];
+            }
         }
         if let Some(odo) = ep.odometry.as_mut() {
             p.lin_vel_est = odometry_step(odo, &self.spec, &p, self.amap.neutral(), self.gait.is_some(), dt);
