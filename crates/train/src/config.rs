@@ -209,6 +209,13 @@ impl TrainConfig {
                     .into(),
             );
         }
+        let average = crate::staged::Handover::Average;
+        if self.guide.teacher.as_ref().is_some_and(|t| t.handover == average) && self.policy_average < 2 {
+            return Err(
+                "`guide.teacher.handover = \"average\"` hands over the teacher's policy_avg.safetensors: set `policy_average` ≥ 2"
+                    .into(),
+            );
+        }
         if self.policy_average >= 2 && !self.keep_checkpoint_policies {
             return Err("`policy_average` averages the kept checkpoint policies: set `keep_checkpoint_policies = true`".into());
         }

@@ -1,7 +1,7 @@
 //! The guided recipe as one command. With `[guide.teacher]`, [`train_staged`] first trains the
 //! privileged teacher in `<run>/teacher` — the run's own config with the whole-frame actor and
 //! the teacher's settings of [`TeacherStage`] — and then the guided SAC run in `<run>`, its
-//! `guide.policy` that teacher's final policy. Each stage is an ordinary run folder, so a stopped
+//! `guide.policy` that teacher's final or averaged policy ([`Handover`]). Each stage is an ordinary run folder, so a stopped
 //! run goes on with `--resume <run>` from whichever stage it was in, and the two stages give the
 //! same bits as the two commands of `docs/blind.md` (`crates/train/tests/staged.rs`).
 
@@ -35,6 +35,38 @@ pub struct TeacherStage {
     /// noise, as the teacher command of `docs/blind.md`, whatever colour the guided stage's
     /// `sac.exploration` gives its own acting (EXP-blind-48: pink student, white teacher).
     pub exploration: ExplorationNoise,
+    /// Which of the teacher's policies guides the guided stage. Default `"last"`.
+    #[serde(skip_serializing_if = "Handover::is_last")]
+    pub handover: Handover,
+}
+
+/// `guide.teacher.handover`: the teacher stage's policy file that becomes the guide.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Handover {
+    /// `policy_last.safetensors`, the policy at the teacher's last env step (the recipe of
+    /// EXP-blind-54 to -56).
+    #[default]
+    Last,
+    /// `policy_avg.safetensors`, the mean of the teacher's latest `policy_average` kept
+    /// policies (needs `policy_average` ≥ 2). A single snapshot can be a poor one: EXP-blind-57
+    /// measured last against average on four teachers.
+    Average,
+}
+
+impl Handover {
+    fn is_last(&self) -> bool {
+        *self == Handover::Last
+    }
+
+    /// The handed-over file of the teacher run in `teacher`.
+    pub fn file(self, teacher: &Path) -> std::path::PathBuf {
+        let files = RunFiles::new(teacher);
+        match self {
+            Handover::Last => files.policy_last,
+            Handover::Average => files.policy_avg,
+        }
+    }
 }
 
 impl Default for TeacherStage {
@@ -46,6 +78,7 @@ impl Default for TeacherStage {
             mirror: false,
             buffer_size: 300_000,
             exploration: ExplorationNoise::default(),
+            handover: Handover::Last,
         }
     }
 }
@@ -89,10 +122,11 @@ pub fn teacher_config(cfg: &TrainConfig, stage: &TeacherStage) -> TrainConfig {
     }
 }
 
-/// The guided stage's config: `cfg` guided by the final policy of the teacher in `teacher`.
+/// The guided stage's config: `cfg` guided by the policy of the teacher in `teacher` that
+/// `guide.teacher.handover` names (its last without a stage).
 pub fn student_config(cfg: &TrainConfig, teacher: &Path) -> TrainConfig {
-    let guide =
-        GuideConfig { policy: Some(RunFiles::new(teacher).policy_last), teacher: None, ..cfg.guide.clone() };
+    let handover = cfg.guide.teacher.as_ref().map(|t| t.handover).unwrap_or_default();
+    let guide = GuideConfig { policy: Some(handover.file(teacher)), teacher: None, ..cfg.guide.clone() };
     TrainConfig { guide, ..cfg.clone() }
 }
 

@@ -1,6 +1,7 @@
 //! The guided recipe in one command (`[guide.teacher]`): the teacher stage and the guided stage
 //! give the bits of the two commands they stand for, a run stopped in the teacher stage goes on
-//! from there with `--resume`, and a fresh start over a teacher's checkpoint is refused.
+//! from there with `--resume`, a fresh start over a teacher's checkpoint is refused, and
+//! `handover = "average"` guides with the teacher's averaged policy.
 
 mod common;
 
@@ -10,7 +11,7 @@ use std::sync::atomic::AtomicBool;
 use hexapod_train::config::ActorChoice;
 use hexapod_train::driver::RunFiles;
 use hexapod_train::guide::GuideConfig;
-use hexapod_train::staged::{student_config, teacher_config, teacher_dir, TeacherStage};
+use hexapod_train::staged::{student_config, teacher_config, teacher_dir, Handover, TeacherStage};
 use hexapod_train::{train, train_staged, TrainConfig};
 
 fn staged_cfg() -> TrainConfig {
@@ -90,4 +91,32 @@ fn the_teacher_stage_explores_with_its_own_noise() {
     cfg.guide.teacher = Some(pink);
     assert!(cfg.validate().is_err_and(|e| e.contains("guide.teacher") && e.contains("beta")), "out of range");
     let _ = std::fs::remove_dir_all(tdir);
+}
+
+#[test]
+fn the_averaged_handover_guides_with_the_teachers_mean_policy() {
+    let mut cfg = staged_cfg();
+    // The teacher keeps its policies at 100 and 200 env steps; the guide is their mean.
+    (cfg.checkpoint_every, cfg.policy_average) = (100, 2);
+    let mut stage = cfg.guide.teacher.clone().expect("stage");
+    stage.handover = Handover::Average;
+    cfg.guide.teacher = Some(stage);
+    let d = common::fresh_dir("staged", "average");
+    train_staged(&cfg, &d, false, &AtomicBool::new(false)).expect("staged");
+    let teacher = RunFiles::new(&teacher_dir(&d));
+    let written = TrainConfig::load(&RunFiles::new(&d).config).expect("config");
+    assert_eq!(written.guide.policy.as_ref(), Some(&teacher.policy_avg), "the guide is the mean");
+    let (avg, last) = (std::fs::read(&teacher.policy_avg).expect("avg"), bytes(&teacher_dir(&d)));
+    assert_ne!(avg, last, "the mean of two kept policies is not the last one");
+    // The default keeps the recipe's file and its resolved config's bytes.
+    assert_eq!(student_config(&staged_cfg(), &teacher_dir(&d)).guide.policy, Some(teacher.policy_last));
+    assert!(!toml::to_string(&TeacherStage::default()).expect("toml").contains("handover"));
+    let parsed: TeacherStage = toml::from_str("handover = \"average\"\n").expect("toml");
+    assert_eq!(parsed.handover, Handover::Average);
+    let e = toml::from_str::<TeacherStage>("handover = \"best\"\n").expect_err("unknown");
+    assert!(e.to_string().contains("handover"), "{e}");
+    cfg.policy_average = 0;
+    let e = cfg.validate().expect_err("no average to hand over");
+    assert!(e.contains("guide.teacher.handover") && e.contains("policy_average"), "{e}");
+    let _ = std::fs::remove_dir_all(d);
 }
