@@ -100,6 +100,7 @@ pub fn run(d: DemoArgs) -> Result<()> {
             handover: None,
             shadow: false,
             terrain: vec![],
+            symmetric: false,
         };
         let blind_dir = d.policies.join(BLIND);
         if cmd_eval::policy_file(&blind_dir).is_ok() {

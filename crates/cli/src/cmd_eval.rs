@@ -6,12 +6,15 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use hexapod_env::gait_prior::GaitPriorConfig;
+use hexapod_env::mirror::{action_mirror, obs_mirror};
 use hexapod_env::randomize::RandomizeConfig;
 use hexapod_env::{EnvConfig, HexapodEnv, TaskKind};
 use hexapod_replay::frames::BODIES_FILE;
 use hexapod_replay::model::body_names;
 use hexapod_replay::BodyFrames;
 use hexapod_rl::export::ExportedPolicy;
+use hexapod_rl::symmetric::Symmetrized;
+use hexapod_rl::{Mirror, MirrorMap};
 use hexapod_terrain::{apply_overrides, TerrainSpec};
 use hexapod_train::evaluate::{
     evaluate_observed, Controller, PolicyController, PriorController, TripodController,
@@ -51,6 +54,9 @@ pub struct EvalArgs {
     pub shadow: bool,
     /// `KEY=VALUE` overrides of the task's terrain (`--terrain-set`); empty: the task's own.
     pub terrain: Vec<String>,
+    /// With `--controller policy`: act with the mean of the policy and its mirror image
+    /// (`--symmetric`, `hexapod_rl::symmetric`).
+    pub symmetric: bool,
 }
 
 /// The policy file inside a shipped-policy or run folder.
@@ -113,6 +119,8 @@ pub struct ControllerArgs {
     pub shadow: bool,
     /// `KEY=VALUE` overrides of the task's terrain (a diagnostic); empty: the task's own.
     pub terrain: Vec<String>,
+    /// For `policy`: the mean of the policy and its mirror image acts.
+    pub symmetric: bool,
 }
 
 impl ControllerArgs {
@@ -134,6 +142,9 @@ pub fn with_controller<T>(
     task: TaskKind,
     f: impl FnOnce(&EnvConfig, &mut dyn Controller) -> Result<T>,
 ) -> Result<(T, Option<String>)> {
+    if c.symmetric && c.controller != "policy" {
+        bail!("--symmetric mirrors a learned policy: it needs --controller policy, not `{}`", c.controller);
+    }
     match c.controller.as_str() {
         "tripod" => {
             let params = crate::cmd_gait::preset(c.preset.as_deref().unwrap_or("fast"))?;
@@ -172,11 +183,29 @@ pub fn with_controller<T>(
                 Some(_) => format!("{}-history", policy.meta.algo),
                 None => policy.meta.algo.clone(),
             };
+            if c.symmetric {
+                let mirror = policy_mirror(&cfg, policy.meta.act_dim)?;
+                let twin = ExportedPolicy::load(&path)?;
+                let mut sym = Symmetrized::new(policy, twin, mirror);
+                let out =
+                    f(&cfg, &mut PolicyController { policy: &mut sym, name: format!("{name}-symmetric") })?;
+                return Ok((out, Some(format!("{} (symmetric)", dir.display()))));
+            }
             let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
             Ok((out, Some(dir.display().to_string())))
         }
         other => bail!("unknown --controller `{other}` (policy, tripod, reflex or handover)"),
     }
+}
+
+/// The left–right reflection of the observation frame `cfg`'s env gives and of an action
+/// `act_dim` wide, for `--symmetric`.
+fn policy_mirror(cfg: &EnvConfig, act_dim: usize) -> Result<Mirror> {
+    let env = HexapodEnv::new(cfg.clone())?;
+    let obs = obs_mirror(env.layout()).context("--symmetric: this observation layout has no reflection")?;
+    let act = action_mirror(act_dim)
+        .with_context(|| format!("--symmetric: no reflection of a {act_dim}-wide action"))?;
+    Ok(Mirror::new(&MirrorMap { obs, act })?)
 }
 
 /// The env a policy trained as in `path` meets on `task`: the task's own terrain and episode
@@ -241,6 +270,7 @@ pub fn run(a: EvalArgs) -> Result<serde_json::Value> {
         handover: a.handover.clone(),
         shadow: a.shadow,
         terrain: a.terrain.clone(),
+        symmetric: a.symmetric,
     };
     let mut bodies: Option<BodyFrames> = None;
     let record = a.out_dir.is_some();

@@ -126,6 +126,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             handover: None,
             shadow: false,
             terrain: vec![],
+            symmetric: false,
         })
         .collect();
     for c in &a.controllers {
@@ -140,6 +141,7 @@ pub fn run(a: ReplayArgs) -> Result<usize> {
             handover: None,
             shadow: false,
             terrain: vec![],
+            symmetric: false,
         });
     }
     if specs.is_empty() && a.eval_dirs.is_empty() {

@@ -58,6 +58,10 @@ pub struct EvalCli {
     /// (repeatable; keys as for `hexapod terrain --set`): a diagnostic, recorded in the JSON.
     #[arg(long = "terrain-set", value_name = "KEY=VALUE")]
     pub terrain: Vec<String>,
+    /// With --controller policy: act with the mean of the policy's action and the mirror
+    /// image of its action on the mirrored readings (a left–right symmetric controller).
+    #[arg(long)]
+    pub symmetric: bool,
 }
 
 impl EvalCli {
@@ -79,6 +83,7 @@ impl EvalCli {
             handover,
             shadow: self.shadow,
             terrain: self.terrain,
+            symmetric: self.symmetric,
         })
     }
 }

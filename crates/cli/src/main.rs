@@ -255,6 +255,7 @@ fn run(cli: Cli) -> Result<()> {
                 handover: None,
                 shadow: false,
                 terrain: vec![],
+                symmetric: false,
             };
             print_json(&cmd_robustness::run(base, &magnitudes, out)?)
         }

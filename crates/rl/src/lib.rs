@@ -65,6 +65,7 @@ pub mod replay;
 pub mod replay_config;
 pub mod sac;
 pub mod seal;
+pub mod symmetric;
 pub mod td3;
 
 pub use bench::{bench_learner, compare_elementwise, compare_kernels, LearnerBench};
