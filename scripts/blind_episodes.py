@@ -4,6 +4,14 @@ import pathlib
 import sys
 
 
+def trace_path(base, k):
+    """The trace file of episode k of `hexapod eval --trace BASE` (k > 0 gets a `_k` suffix)."""
+    if k == 0:
+        return base
+    stem, dot, ext = base.rpartition(".")
+    return f"{stem}_{k}.{ext}" if dot else f"{base}_{k}"
+
+
 def straight(x):
     """A straight walk at the target: 0.4 ± 0.05 m/s, lateral ≤ 0.25 m, no fall."""
     return abs(x["mean_speed_mps"] - 0.4) <= 0.05 and x["lateral_deviation_max_m"] <= 0.25 and not x["falls"]

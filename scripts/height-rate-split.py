@@ -15,14 +15,9 @@ import json
 import statistics
 import sys
 
+from blind_episodes import trace_path
+
 SKIP_STEPS = 50
-
-
-def trace_path(base, k):
-    if k == 0:
-        return base
-    stem, dot, ext = base.rpartition(".")
-    return f"{stem}_{k}.{ext}" if dot else f"{base}_{k}"
 
 
 def read_trace(path):

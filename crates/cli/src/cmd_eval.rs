@@ -183,16 +183,14 @@ pub fn with_controller<T>(
                 Some(_) => format!("{}-history", policy.meta.algo),
                 None => policy.meta.algo.clone(),
             };
-            if c.symmetric {
-                let mirror = policy_mirror(&cfg, policy.meta.act_dim)?;
-                let twin = ExportedPolicy::load(&path)?;
-                let mut sym = Symmetrized::new(policy, twin, mirror);
-                let out =
-                    f(&cfg, &mut PolicyController { policy: &mut sym, name: format!("{name}-symmetric") })?;
-                return Ok((out, Some(format!("{} (symmetric)", dir.display()))));
+            if !c.symmetric {
+                let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
+                return Ok((out, Some(dir.display().to_string())));
             }
-            let out = f(&cfg, &mut PolicyController { policy: &mut policy, name })?;
-            Ok((out, Some(dir.display().to_string())))
+            let mirror = policy_mirror(&cfg, policy.meta.act_dim)?;
+            let mut sym = Symmetrized::new(policy, ExportedPolicy::load(&path)?, mirror);
+            let out = f(&cfg, &mut PolicyController { policy: &mut sym, name: format!("{name}-symmetric") })?;
+            Ok((out, Some(format!("{} (symmetric)", dir.display()))))
         }
         other => bail!("unknown --controller `{other}` (policy, tripod, reflex or handover)"),
     }

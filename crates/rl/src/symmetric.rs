@@ -18,6 +18,10 @@ pub struct Symmetrized<P> {
     policy: P,
     twin: P,
     mirror: Mirror,
+    /// Scratch rows, grown to the widest batch seen: the reflected observations, the twin's
+    /// actions, one reflected action.
+    obs_m: Vec<f32>,
+    twin_out: Vec<f32>,
     act_m: Vec<f32>,
 }
 
@@ -25,7 +29,14 @@ impl<P: Policy> Symmetrized<P> {
     /// `policy` and `twin` must be the same policy (two copies, so that each keeps its own
     /// memory); `mirror` reflects its observations and actions.
     pub fn new(policy: P, twin: P, mirror: Mirror) -> Self {
-        Self { policy, twin, act_m: vec![0.0; mirror.act.len()], mirror }
+        Self {
+            policy,
+            twin,
+            obs_m: Vec::new(),
+            twin_out: Vec::new(),
+            act_m: vec![0.0; mirror.act.len()],
+            mirror,
+        }
     }
 }
 
@@ -34,13 +45,13 @@ impl<P: Policy> Policy for Symmetrized<P> {
         let (od, ad) = (self.mirror.obs.len(), self.mirror.act.len());
         assert!(obs.len() == n * od && out.len() == n * ad, "Symmetrized: rows of {od} in, {ad} out");
         self.policy.act_deterministic(obs, n, out);
-        let mut reflected = vec![0.0; n * od];
-        for (r, o) in reflected.chunks_mut(od).zip(obs.chunks(od)) {
+        self.obs_m.resize(n * od, 0.0);
+        self.twin_out.resize(n * ad, 0.0);
+        for (r, o) in self.obs_m.chunks_mut(od).zip(obs.chunks(od)) {
             self.mirror.obs.apply(o, r);
         }
-        let mut twin_out = vec![0.0; n * ad];
-        self.twin.act_deterministic(&reflected, n, &mut twin_out);
-        for (row, t) in out.chunks_mut(ad).zip(twin_out.chunks(ad)) {
+        self.twin.act_deterministic(&self.obs_m, n, &mut self.twin_out);
+        for (row, t) in out.chunks_mut(ad).zip(self.twin_out.chunks(ad)) {
             self.mirror.act.apply(t, &mut self.act_m);
             for (a, m) in row.iter_mut().zip(&self.act_m) {
                 *a = 0.5 * (*a + m);
